@@ -15,3 +15,4 @@ orator_add_test_executable(rig_speech_tests
   LIBRARIES orator_rig)
 add_subdirectory(template)
 add_subdirectory(face)
+add_subdirectory(scan)
