@@ -3,7 +3,11 @@
 target_sources(orator_rig PRIVATE
   face_shaping.cpp
   population.cpp
+  principal_components.cpp
   face_space.cpp
+  texture_image.cpp
+  texture_extraction.cpp
+  texture_space.cpp
   attribute_sliders.cpp
   reference_projection.cpp
   face_design.cpp

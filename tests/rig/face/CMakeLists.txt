@@ -5,4 +5,5 @@ orator_add_test_executable(rig_face_tests
     attribute_sliders_test.cpp
     reference_projection_test.cpp
     face_design_test.cpp
+    texture_space_test.cpp
   LIBRARIES orator_rig)
