@@ -25,7 +25,7 @@ target_include_directories(orator_rig PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orator_rig
   PUBLIC Eigen3::Eigen
   PRIVATE PkgConfig::ESPEAKNG nlohmann_json::nlohmann_json fmt::fmt orator_atomic_output
-          OpenImageIO::OpenImageIO tinyobjloader::tinyobjloader)
+          OpenImageIO::OpenImageIO tinyobjloader::tinyobjloader yaml-cpp)
 add_subdirectory(template)
 add_subdirectory(face)
 add_subdirectory(scan)

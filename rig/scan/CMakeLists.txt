@@ -8,4 +8,5 @@ target_sources(orator_rig PRIVATE
   scan_exr_io.cpp
   ply_reader.cpp
   scan_loading.cpp
+  scan_ground_truth.cpp
 )

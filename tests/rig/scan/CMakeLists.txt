@@ -5,5 +5,6 @@ orator_add_test_executable(rig_scan_tests
     scan_synthesis_test.cpp
     scan_exr_io_test.cpp
     scan_loading_test.cpp
+    scan_ground_truth_test.cpp
   LIBRARIES orator_rig OpenImageIO::OpenImageIO)
 target_include_directories(rig_scan_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
