@@ -12,4 +12,6 @@ target_sources(orator_rig PRIVATE
   reference_projection.cpp
   face_design.cpp
   part_placement.cpp
+  jaw_hinges.cpp jaw_solver.cpp jaw_weights.cpp jaw_rig.cpp
+  procrustes.cpp
 )
