@@ -29,3 +29,4 @@ target_link_libraries(orator_rig
 add_subdirectory(template)
 add_subdirectory(face)
 add_subdirectory(scan)
+add_subdirectory(remesh)

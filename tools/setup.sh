@@ -20,6 +20,7 @@ packages=(
   libyaml-cpp-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   libespeak-ng-dev espeak-ng-data
   catch2
+  fonts-dejavu-core  # the contact sheet's labels (OIIO render_text)
 )
 
 missing=()

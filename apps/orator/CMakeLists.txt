@@ -18,10 +18,15 @@ add_library(orator_cli STATIC
   render_command.cpp
   validate_command.cpp
   transcribe_command.cpp
+  face_file.cpp face_head_obj.cpp face_projection_report.cpp face_contact_sheet.cpp
+  face_command.cpp face_design_command.cpp face_project_command.cpp face_contact_sheet_command.cpp
 )
 target_include_directories(orator_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orator_cli PUBLIC orator_renderer orator_rig yaml-cpp CLI11::CLI11 tinyobjloader::tinyobjloader orator_version)
 target_compile_definitions(orator_cli PRIVATE ORATOR_DEFAULT_OCIO_CONFIG="${ORATOR_DEFAULT_OCIO_CONFIG}")
+# Face Space tools (face_*.cpp): JSON and labels, and the contact sheet's default look.
+target_link_libraries(orator_cli PRIVATE nlohmann_json::nlohmann_json fmt::fmt OpenImageIO::OpenImageIO orator_atomic_output)
+target_compile_definitions(orator_cli PRIVATE ORATOR_DEFAULT_LOOK_SHOT="${PROJECT_SOURCE_DIR}/scenes/hello.yaml")
 
 add_executable(orator main.cpp)
 target_link_libraries(orator PRIVATE orator_cli)

@@ -2,8 +2,8 @@
 
 #include <map>
 
-#include "face/face_design.h"
 #include "face/part_placement.h"
+#include "face/face_model.h"
 #include "materials/diffuse_material.h"
 #include "materials/rough_dielectric.h"
 
@@ -57,12 +57,8 @@ void addPart(const rig::PartMesh& part, const CharacterSpec& spec, render::Scene
   }
 }
 
-}  // namespace
-
-void addCharacterGeometry(const rig::HeadTemplate& head, const CharacterSpec& spec, render::SceneDescription& scene) {
-  // A designed face moves the skin; the parts follow it (§IV-B).
-  const rig::Shape shape = spec.face ? rig::designFace(*spec.face) : head.skin.positions;
-  const rig::HeadParts parts = spec.face ? rig::placePartsOnSkin(head, shape) : head.parts;
+void addSkinAndParts(const rig::HeadTemplate& head, const rig::Shape& shape, const rig::HeadParts& parts,
+                     const CharacterSpec& spec, render::SceneDescription& scene) {
   render::SubdivisionSurface skin;
   skin.name = "skin";
   skin.level = spec.subdivision_level;
@@ -79,6 +75,27 @@ void addCharacterGeometry(const rig::HeadTemplate& head, const CharacterSpec& sp
                                     &parts.upperTeeth, &parts.lowerTeeth, &parts.tongue})
     addPart(*part, spec, scene, false);
   for (const rig::PartMesh* cornea : {&parts.leftCornea, &parts.rightCornea}) addPart(*cornea, spec, scene, true);
+}
+
+}  // namespace
+
+rig::Shape characterSkin(const rig::HeadTemplate& head, const CharacterSpec& spec) {
+  if (!spec.face) return head.skin.positions;
+  const rig::FaceModel& model = rig::defaultFaceModel();
+  return model.space().reconstruct(model.coordinatesFor(*spec.face));
+}
+
+void addCharacterGeometry(const rig::HeadTemplate& head, const CharacterSpec& spec, render::SceneDescription& scene) {
+  if (spec.face)
+    addCharacterGeometry(head, characterSkin(head, spec), spec, scene);
+  else
+    addSkinAndParts(head, head.skin.positions, head.parts, spec, scene);
+}
+
+// A designed face moves the skin; the parts follow it (§IV-B).
+void addCharacterGeometry(const rig::HeadTemplate& head, const rig::Shape& skin, const CharacterSpec& spec,
+                          render::SceneDescription& scene) {
+  addSkinAndParts(head, skin, rig::placePartsOnSkin(head, skin), spec, scene);
 }
 
 }  // namespace orator::app

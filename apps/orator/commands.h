@@ -7,5 +7,6 @@ namespace orator::app {
 void addRenderCommand(CLI::App& app, int& exit_status);
 void addValidateCommand(CLI::App& app, int& exit_status);
 void addTranscribeCommand(CLI::App& app, int& exit_status);
+void addFaceCommand(CLI::App& app, int& exit_status);
 
 }  // namespace orator::app

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   addRenderCommand(app, exit_status);
   addValidateCommand(app, exit_status);
   addTranscribeCommand(app, exit_status);
+  addFaceCommand(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

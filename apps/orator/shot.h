@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "scene/scene_description.h"
-#include "face/face_attributes.h"
+#include "face/face_design_spec.h"
 #include "shot_error.h"
 
 namespace orator::app {
@@ -63,13 +63,14 @@ struct OutputSpec {
   std::string view = "ACES 1.0 - SDR Video";
 };
 
-// The character: for now the generic head template of §III-A with its parts of §IV-B (Face
-// Space and scans arrive with the character-modelling issue). The skin is a Catmull-Clark
-// surface; the parts are rigid meshes; everything is moved by `position`.
+// The character: the generic head template of §III-A with its parts of §IV-B, its skin a
+// face in Face Space (§IV-A). The skin is a Catmull-Clark surface; the parts are rigid meshes;
+// everything is moved by `position`.
 struct CharacterSpec {
-  // A face designed in Face Space by sex (0 female … 1 male), age (years) and build (0 … 1);
-  // none: the generic template as it is.
-  std::optional<rig::FaceAttributes> face;
+  // A face in the default Face Space (face_model.h), given by attributes, by coordinates, or
+  // by a face file (whose coordinates it then holds); none: the generic template as it is.
+  std::optional<rig::FaceDesignSpec> face;
+  std::filesystem::path face_file;  // the face file it came from, if any
   render::Vec3 position{0, 0, 0};
   int subdivision_level = 2;
   render::Color skin_color{0.62f, 0.42f, 0.33f};

@@ -10,6 +10,7 @@ target_sources(orator_rig PRIVATE
   texture_space.cpp
   attribute_sliders.cpp
   reference_projection.cpp
+  face_model.cpp
   face_design.cpp
   part_placement.cpp
   jaw_hinges.cpp jaw_solver.cpp jaw_weights.cpp jaw_rig.cpp

@@ -16,3 +16,4 @@ orator_add_test_executable(rig_speech_tests
 add_subdirectory(template)
 add_subdirectory(face)
 add_subdirectory(scan)
+add_subdirectory(remesh)

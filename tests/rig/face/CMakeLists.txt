@@ -6,6 +6,7 @@ orator_add_test_executable(rig_face_tests
     reference_projection_test.cpp
     face_design_test.cpp
     texture_space_test.cpp
+    face_model_test.cpp
     jaw_rig_test.cpp
     procrustes_test.cpp
   LIBRARIES orator_rig)

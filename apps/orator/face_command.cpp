@@ -1,0 +1,17 @@
+// `orator face …`: the character-modelling tools of §IV (Face Space) and §III-B (remeshing).
+#include "commands.h"
+#include "face_commands.h"
+
+namespace orator::app {
+
+void addFaceCommand(CLI::App& app, int& exit_status) {
+  CLI::App* face = app.add_subcommand("face", "Design faces in Face Space, project them onto the reference faces");
+  face->require_subcommand(1);
+  addFaceDesignCommand(*face, exit_status);
+  addFaceProjectCommand(*face, exit_status);
+  addFaceContactSheetCommand(*face, exit_status);
+  // `orator face remesh SCAN` (the Remeshing Tool, §III-B) registers here, from its own
+  // face_remesh_command.cpp.
+}
+
+}  // namespace orator::app

@@ -1,0 +1,38 @@
+#pragma once
+// Face files (`NAME.face.yaml`, format version 1; docs/face-cli.md): a face designed in Face
+// Space (§IV-A), as `orator face design` writes it and a shot's `character.face` reads it. It
+// records how the face was made, the Face Space it belongs to, its coordinates, and their
+// projection onto the ten reference faces (§IV-C, eq. 1).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "face/face_design_spec.h"
+#include "face/face_model.h"
+#include "shot_error.h"
+
+namespace orator::app {
+
+inline constexpr int kFaceFormatVersion = 1;
+
+struct FaceFile {
+  rig::FaceDesignSpec design;  // as it was asked for
+  rig::FaceSpaceIdentity face_space;
+  Eigen::VectorXd coordinates;          // one per component, cm
+  std::vector<int> reference_ids;       // the reference persons, in the order of the weights
+  rig::ReferenceProjection projection;  // eq. 1 (weights, residual); `approximation` is not stored
+};
+
+// The face `design` asks for in `model`, with its projection.
+FaceFile makeFaceFile(const rig::FaceModel& model, const rig::FaceDesignSpec& design);
+
+// Writes atomically; throws std::runtime_error naming the file on failure. Numbers are written
+// with enough digits to read back bit for bit.
+void writeFaceFile(const std::filesystem::path& path, const FaceFile& face);
+
+// Reads and checks a face file against `model`: the version, that it was built in this Face
+// Space, the coordinate count and values, and that its reference weights are those of its
+// coordinates. Throws ShotValidationError listing every problem at its file:line:col.
+FaceFile readFaceFile(const std::filesystem::path& path, const rig::FaceModel& model);
+
+}  // namespace orator::app
