@@ -80,13 +80,14 @@ void addSkinAndParts(const rig::HeadTemplate& head, const rig::Shape& shape, con
 }  // namespace
 
 rig::Shape characterSkin(const rig::HeadTemplate& head, const CharacterSpec& spec) {
+  if (spec.scanned_skin) return *spec.scanned_skin;
   if (!spec.face) return head.skin.positions;
   const rig::FaceModel& model = rig::defaultFaceModel();
   return model.space().reconstruct(model.coordinatesFor(*spec.face));
 }
 
 void addCharacterGeometry(const rig::HeadTemplate& head, const CharacterSpec& spec, render::SceneDescription& scene) {
-  if (spec.face)
+  if (spec.face || spec.scanned_skin)
     addCharacterGeometry(head, characterSkin(head, spec), spec, scene);
   else
     addSkinAndParts(head, head.skin.positions, head.parts, spec, scene);

@@ -5,13 +5,13 @@
 namespace orator::app {
 
 void addFaceCommand(CLI::App& app, int& exit_status) {
-  CLI::App* face = app.add_subcommand("face", "Design faces in Face Space, project them onto the reference faces");
+  CLI::App* face = app.add_subcommand("face", "Design faces in Face Space, project them onto the reference faces, remesh scans");
   face->require_subcommand(1);
   addFaceDesignCommand(*face, exit_status);
   addFaceProjectCommand(*face, exit_status);
   addFaceContactSheetCommand(*face, exit_status);
-  // `orator face remesh SCAN` (the Remeshing Tool, §III-B) registers here, from its own
-  // face_remesh_command.cpp.
+  addFaceScansCommand(*face, exit_status);
+  addFaceRemeshCommand(*face, exit_status);
 }
 
 }  // namespace orator::app

@@ -8,5 +8,7 @@ namespace orator::app {
 void addFaceDesignCommand(CLI::App& face, int& exit_status);
 void addFaceProjectCommand(CLI::App& face, int& exit_status);
 void addFaceContactSheetCommand(CLI::App& face, int& exit_status);
+void addFaceRemeshCommand(CLI::App& face, int& exit_status);
+void addFaceScansCommand(CLI::App& face, int& exit_status);
 
 }  // namespace orator::app

@@ -9,6 +9,7 @@
 
 #include "scene/scene_description.h"
 #include "face/face_design_spec.h"
+#include "face/face_space.h"
 #include "shot_error.h"
 
 namespace orator::app {
@@ -71,6 +72,9 @@ struct CharacterSpec {
   // by a face file (whose coordinates it then holds); none: the generic template as it is.
   std::optional<rig::FaceDesignSpec> face;
   std::filesystem::path face_file;  // the face file it came from, if any
+  // Or a scanned face (§III-B): the remeshed skin of `scan`, in the template's frame.
+  std::optional<rig::Shape> scanned_skin;
+  std::filesystem::path scan;
   render::Vec3 position{0, 0, 0};
   int subdivision_level = 2;
   render::Color skin_color{0.62f, 0.42f, 0.33f};

@@ -1,6 +1,7 @@
 // The `character:` section.
-#include "face_file.h"
 #include "face/face_model.h"
+#include "face_file.h"
+#include "remesh/scan_file_remeshing.h"
 #include "shot_sections.h"
 
 namespace orator::app {
@@ -8,7 +9,7 @@ namespace {
 
 constexpr const char* kFaceForms =
     "expected a face: attributes {sex, age, weight}, Face Space coordinates {coordinates: [c1, c2, ...]} (cm), "
-    "or the path of a face file";
+    "a scan {scan: PATH}, or the path of a face file";
 
 void readFaceCoordinates(YamlFields& fields, const YAML::Node& node, rig::FaceDesignSpec& face) {
   if (!node.IsSequence() || node.size() == 0) {
@@ -30,9 +31,25 @@ void readFaceCoordinates(YamlFields& fields, const YAML::Node& node, rig::FaceDe
   face.coordinates = coordinates;
 }
 
+// §III-B: a scanned face, remeshed now, so that a scan the tool cannot fit stops the shot at
+// validation. Its problems are reported at the `scan` key.
+void readScannedFace(ShotContext& context, const YAML::Node& node, CharacterSpec& character) {
+  const auto scan = context.fields.text(node, "character.face.scan");
+  if (!scan) return;
+  const std::filesystem::path path = context.resolve(*scan);
+  try {
+    static const rig::HeadTemplate head = rig::makeHeadTemplate();
+    character.scanned_skin = rig::remeshScanFile(path, head).result.skinInTemplateFrame();
+    character.scan = path;
+  } catch (const rig::ScanRemeshingError& e) {
+    context.fields.report(node, e.what(), "character.face.scan");
+  }
+}
+
 // §IV-A: a face designed by attributes or by coordinates (or both: face_design_spec.h).
 std::optional<rig::FaceDesignSpec> readFaceMap(YamlFields& fields, const YAML::Node& node) {
-  if (!fields.checkMap(node, "character.face", {"sex", "age", "weight", "coordinates"}, {})) return std::nullopt;
+  if (!fields.checkMap(node, "character.face", {"sex", "age", "weight", "coordinates", "scan"}, {}))
+    return std::nullopt;
   rig::FaceDesignSpec face;
   if (node["sex"])
     if (auto v = fields.number(node["sex"], "character.face.sex", 0, 1)) face.sex = float(*v);
@@ -77,7 +94,12 @@ void readCharacterSection(ShotContext& context, const YAML::Node& node, Shot& sh
     fields.report(node["head"], "unknown head '" + *head + "' (expected template: the generic head template)",
                   "character.head");
   if (const YAML::Node face = node["face"]) {
-    if (face.IsMap())
+    if (face.IsMap() && face["scan"] && face.size() > 1)
+      fields.report(face, "a scanned face takes no other keys (sex, age, weight, coordinates design a face instead)",
+                    "character.face");
+    else if (face.IsMap() && face["scan"])
+      readScannedFace(context, face["scan"], character);
+    else if (face.IsMap())
       character.face = readFaceMap(fields, face);
     else if (face.IsScalar() && !face.Scalar().empty())
       character.face = readFaceFileReference(context, face, character);

@@ -21,5 +21,6 @@ target_sources(orator_rig PRIVATE
   remeshing.cpp
   remesh_summary.cpp
   fitting_report.cpp
+  scan_file_remeshing.cpp
 )
 target_link_libraries(orator_rig PRIVATE yaml-cpp)
