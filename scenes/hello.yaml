@@ -14,6 +14,7 @@ lights: lights/studio.yaml    # the repo's key / fill / rim rig
 
 character:
   head: template              # the generic head template (§III-A) with eyes, teeth and tongue
+  face: {sex: 0.35, age: 34, weight: 0.45}   # designed in Face Space (§IV-A); README: orator face design
   subdivision: 2
 
 performance:
