@@ -22,5 +22,6 @@ target_sources(orator_rig PRIVATE
   remesh_summary.cpp
   fitting_report.cpp
   scan_file_remeshing.cpp
+  remeshed_population.cpp
 )
 target_link_libraries(orator_rig PRIVATE yaml-cpp)

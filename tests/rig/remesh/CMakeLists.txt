@@ -8,4 +8,5 @@ orator_add_test_executable(rig_remesh_tests
     cylindrical_projection_test.cpp
     fitting_report_test.cpp
     remeshing_test.cpp
+    remeshed_population_test.cpp
   LIBRARIES orator_rig)
