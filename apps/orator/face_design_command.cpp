@@ -23,14 +23,6 @@ struct DesignRequest {
   std::string out;
 };
 
-// NAME, NAME.obj and NAME.face.yaml all name the pair NAME.obj + NAME.face.yaml.
-std::string outputStem(std::string name) {
-  for (const std::string suffix : {".face.yaml", ".obj"})
-    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
-      return name.substr(0, name.size() - suffix.size());
-  return name;
-}
-
 std::string describeDesign(const rig::FaceDesignSpec& design) {
   std::string attributes;
   const auto add = [&](const char* name, const std::optional<float>& value, float fallback) {
@@ -63,7 +55,7 @@ int runDesign(const DesignRequest& request) {
     }
     design.coordinates = given;
   }
-  const std::string stem = outputStem(request.out);
+  const std::string stem = faceOutputStem(request.out);
   const std::filesystem::path obj = stem + ".obj", face_path = stem + ".face.yaml";
   try {
     const FaceFile face = makeFaceFile(model, design);

@@ -249,4 +249,11 @@ FaceFile readFaceFile(const std::filesystem::path& path, const rig::FaceModel& m
   return face;
 }
 
+std::string faceOutputStem(const std::string& name) {
+  for (const std::string suffix : {".face.yaml", ".obj"})
+    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return name.substr(0, name.size() - suffix.size());
+  return name;
+}
+
 }  // namespace orator::app

@@ -35,4 +35,8 @@ void writeFaceFile(const std::filesystem::path& path, const FaceFile& face);
 // coordinates. Throws ShotValidationError listing every problem at its file:line:col.
 FaceFile readFaceFile(const std::filesystem::path& path, const rig::FaceModel& model);
 
+// The output name a face command was given without its suffix: NAME, NAME.obj and
+// NAME.face.yaml all name NAME, so the command writes NAME.obj, NAME.face.yaml, ….
+std::string faceOutputStem(const std::string& name);
+
 }  // namespace orator::app

@@ -28,14 +28,6 @@ struct RemeshRequest {
   int texture_size = 256;
 };
 
-// NAME, NAME.obj and NAME.face.yaml all name the outputs NAME.obj, NAME.face.yaml, NAME.texture.exr.
-std::string outputStem(std::string name) {
-  for (const std::string suffix : {".face.yaml", ".obj"})
-    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
-      return name.substr(0, name.size() - suffix.size());
-  return name;
-}
-
 int runRemesh(const RemeshRequest& request) {
   const rig::HeadTemplate head = rig::makeHeadTemplate();
   rig::RemeshedScanFile remeshed;
@@ -68,7 +60,7 @@ int runRemesh(const RemeshRequest& request) {
   for (size_t i = 0; i < skin.size(); ++i) squared += (skin[i] - projected[i]).cast<double>().squaredNorm();
   report.distance_from_face_space_cm = std::sqrt(squared);
 
-  const std::string stem = outputStem(request.out);
+  const std::string stem = faceOutputStem(request.out);
   const std::filesystem::path obj = stem + ".obj", face_path = stem + ".face.yaml", texture = stem + ".texture.exr";
   try {
     if (!obj.parent_path().empty()) std::filesystem::create_directories(obj.parent_path());
