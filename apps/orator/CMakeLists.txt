@@ -21,6 +21,8 @@ add_library(orator_cli STATIC
   face_file.cpp face_head_obj.cpp face_projection_report.cpp face_contact_sheet.cpp
   face_command.cpp face_design_command.cpp face_project_command.cpp face_contact_sheet_command.cpp
   face_scans_command.cpp face_remesh_command.cpp
+  tile_sheet.cpp rig_model_cache.cpp character_visemes.cpp rig_model_report.cpp rig_snapshots.cpp
+  rig_command.cpp rig_build_command.cpp rig_corpus_command.cpp rig_info_command.cpp rig_snapshots_command.cpp
 )
 target_include_directories(orator_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orator_cli PUBLIC orator_renderer orator_rig yaml-cpp CLI11::CLI11 tinyobjloader::tinyobjloader orator_version)

@@ -8,5 +8,6 @@ void addRenderCommand(CLI::App& app, int& exit_status);
 void addValidateCommand(CLI::App& app, int& exit_status);
 void addTranscribeCommand(CLI::App& app, int& exit_status);
 void addFaceCommand(CLI::App& app, int& exit_status);
+void addRigCommand(CLI::App& app, int& exit_status);
 
 }  // namespace orator::app

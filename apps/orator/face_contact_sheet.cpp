@@ -10,25 +10,15 @@
 #include "character_geometry.h"
 #include "integrator/frame_renderer.h"
 #include "scene_assembly.h"
+#include "tile_sheet.h"
 
 namespace orator::app {
 namespace {
-
-// Found by name in /usr/share/fonts (Debian's fonts-dejavu-core); OIIO 2.4 has no usable default.
-constexpr const char* kLabelFont = "DejaVuSans-Bold";
 
 // Scene-linear label colours, bright enough to stay near white (and orange) through the
 // display view's tone curve.
 constexpr float kIdColor[4] = {3.0f, 3.0f, 3.0f, 1.0f};
 constexpr float kReferenceColor[4] = {1.2f, 0.35f, 0.04f, 1.0f};
-
-void copyTile(const render::Film& tile, int x0, int y0, render::Film& sheet) {
-  for (int y = 0; y < tile.height; ++y)
-    for (int x = 0; x < tile.width; ++x) {
-      const float* from = tile.pixelRgba(x, y);
-      std::copy(from, from + 4, sheet.pixelRgba(x0 + x, y0 + y));
-    }
-}
 
 // The person's id at the bottom left; "ref" and a frame for a reference face.
 void labelTile(OIIO::ImageBuf& sheet, int x0, int y0, int tile, const rig::SyntheticPerson& person) {

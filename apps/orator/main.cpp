@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   addValidateCommand(app, exit_status);
   addTranscribeCommand(app, exit_status);
   addFaceCommand(app, exit_status);
+  addRigCommand(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -4,7 +4,9 @@
 #include <iostream>
 #include <optional>
 #include <regex>
+#include <sstream>
 
+#include "character_visemes.h"
 #include "commands.h"
 #include "exit_status.h"
 #include "film/exr_writer.h"
@@ -12,9 +14,11 @@
 #include "integrator/frame_renderer.h"
 #include "output_pattern.h"
 #include "render_progress.h"
+#include "rig_model_cache.h"
 #include "scene_assembly.h"
 #include "shot_outputs.h"
 #include "shot_performance.h"
+#include "visemes/rig_model_io.h"
 
 namespace orator::app {
 namespace {
@@ -26,6 +30,7 @@ struct RenderOptions {
   std::string resolution;
   int threads = 0;
   std::string out;
+  std::string rig_model;  // empty: the cached model of the default inputs
   bool quiet = false;
 };
 
@@ -72,9 +77,20 @@ int runRender(const RenderOptions& options) {
     scene = assembleScene(shot);
     preview = makePreviewWriter(shot);
     frame_scene.emplace(prepareFrameScene(shot, scene));
-    // The Animation Tool will follow it; until the rig lands, a bad performance still stops
-    // the render before any frame is written.
-    transcribePerformance(shot);
+    // A bad performance or rig model stops the render before any frame is written. The
+    // Animation Tool will fit its trajectories through the character's visemes.
+    if (transcribePerformance(shot)) {
+      std::ostringstream discarded;
+      const rig::RigModel model =
+          loadOrBuildRigModel(options.rig_model, options.quiet ? static_cast<std::ostream&>(discarded) : std::cout);
+      const CharacterVisemes visemes = characterVisemes(shot.character.value_or(CharacterSpec{}), model);
+      if (!options.quiet)
+        std::printf("character: %zu personalised visemes (%d-dimensional Viseme Space) from %d reference persons\n",
+                    visemes.visemes.size(), model.visemeSpace.componentCount(), int(model.referenceIds.size()));
+    }
+  } catch (const rig::RigModelFileError& e) {
+    std::cerr << "orator render: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const ShotValidationError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
@@ -105,7 +121,8 @@ int runRender(const RenderOptions& options) {
       if (preview) preview->write(previewPathForFrame(shot, frame), result.film);
       if (!options.quiet) {
         std::printf("frame %d: %dx%d, %d spp, %.2f s, %.2f Mrays/s -> %s\n", frame, settings.width, settings.height,
-                    settings.samples_per_pixel, seconds, double(result.rays.total()) / seconds * 1e-6, exr.string().c_str());
+                    settings.samples_per_pixel, seconds, double(result.rays.total()) / seconds * 1e-6,
+                    exr.string().c_str());
         std::fflush(stdout);
       }
     }
@@ -125,11 +142,14 @@ void addRenderCommand(CLI::App& app, int& exit_status) {
   auto options = std::make_shared<RenderOptions>();
   CLI::App* render = app.add_subcommand("render", "Render a shot's frames to OpenEXR, with PNG previews");
   render->add_option("shot", options->shot, "Shot file (YAML)")->required();
-  render->add_option("--frames", options->frames, "Frames to render, e.g. 1-10, 1,3,5-9, 1-100x5 (default: the shot's)");
+  render->add_option("--frames", options->frames,
+                     "Frames to render, e.g. 1-10, 1,3,5-9, 1-100x5 (default: the shot's)");
   render->add_option("--spp", options->spp, "Samples per pixel (default: the shot's)")->check(CLI::Range(1, 1 << 20));
   render->add_option("--resolution", options->resolution, "Image size as WIDTHxHEIGHT (default: the shot's)");
   render->add_option("--threads", options->threads, "Render threads; 0 uses every core")->check(CLI::Range(0, 4096));
   render->add_option("--out", options->out, "Output EXR path pattern with #### for the frame (default: the shot's)");
+  render->add_option("--rig-model", options->rig_model,
+                     "Rig model file for a speaking character (default: the cache; see orator rig build)");
   render->add_flag("--quiet", options->quiet, "Print errors only");
   render->callback([options, &exit_status] { exit_status = runRender(*options); });
 }

@@ -11,6 +11,7 @@ orator_add_test_executable(cli_tests
     render_progress_test.cpp
     face_head_obj_test.cpp face_file_test.cpp face_shot_test.cpp face_cli_test.cpp face_contact_sheet_test.cpp
     face_remesh_cli_test.cpp
+    rig_cli_test.cpp character_visemes_test.cpp
   LIBRARIES orator_cli OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # The CLI tests run the real executable.

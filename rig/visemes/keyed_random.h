@@ -1,0 +1,38 @@
+// Counter-based random numbers for the synthetic capture corpus (docs/DESIGN: "every random
+// number comes from (seed, ...)"): a stream is named by the corpus seed and a few keys (the
+// person, the take, what the numbers are for), so a take's jitter does not depend on which
+// other takes were generated before it, and a reduced corpus draws the same numbers as the
+// full one for the takes they share. SplitMix64 with Box-Muller: the same numbers on every
+// platform and standard library.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <initializer_list>
+
+namespace orator::rig {
+
+class KeyedRandom {
+ public:
+  KeyedRandom(std::uint64_t seed, std::initializer_list<std::uint64_t> keys) : state_(seed) {
+    for (std::uint64_t key : keys) state_ = mix(state_ ^ mix(key + 0x632BE59BD9B4E019ull));
+  }
+
+  std::uint64_t next() { return mix(state_ += 0x9E3779B97F4A7C15ull); }
+  double uniform() { return double(next() >> 11) * 0x1.0p-53; }  // [0, 1)
+  double gaussian() {
+    const double u = 1 - uniform(), v = uniform();
+    return std::sqrt(-2 * std::log(u)) * std::cos(6.283185307179586 * v);
+  }
+
+ private:
+  static std::uint64_t mix(std::uint64_t z) {
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+
+  std::uint64_t state_;
+};
+
+}  // namespace orator::rig
