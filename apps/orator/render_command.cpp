@@ -4,7 +4,6 @@
 #include <iostream>
 #include <optional>
 #include <regex>
-#include <sstream>
 
 #include "character_visemes.h"
 #include "commands.h"
@@ -80,9 +79,7 @@ int runRender(const RenderOptions& options) {
     // A bad performance or rig model stops the render before any frame is written. The
     // Animation Tool will fit its trajectories through the character's visemes.
     if (transcribePerformance(shot)) {
-      std::ostringstream discarded;
-      const rig::RigModel model =
-          loadOrBuildRigModel(options.rig_model, options.quiet ? static_cast<std::ostream&>(discarded) : std::cout);
+      const rig::RigModel model = loadOrBuildRigModel(options.rig_model, options.quiet ? nullptr : &std::cout);
       const CharacterVisemes visemes = characterVisemes(shot.character.value_or(CharacterSpec{}), model);
       if (!options.quiet)
         std::printf("character: %zu personalised visemes (%d-dimensional Viseme Space) from %d reference persons\n",

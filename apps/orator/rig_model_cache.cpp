@@ -40,7 +40,7 @@ rig::RigModel buildAndWriteRigModel(const rig::RigModelInputs& inputs, const std
   return model;
 }
 
-rig::RigModel loadOrBuildRigModel(const std::filesystem::path& path, std::ostream& log) {
+rig::RigModel loadOrBuildRigModel(const std::filesystem::path& path, std::ostream* log) {
   const rig::RigModelInputs defaults;
   const std::filesystem::path source = path.empty() ? defaultRigModelPath(defaults) : path;
   rig::RigModel model;
@@ -49,14 +49,15 @@ rig::RigModel loadOrBuildRigModel(const std::filesystem::path& path, std::ostrea
   } else if (std::filesystem::exists(source)) {
     model = rig::readRigModel(source, defaults);
   } else {
-    log << "No rig model in the cache yet: building it once (the synthetic speech corpus, Viseme Space, the "
-           "reference visemes) into "
-        << source.string() << "\n";
+    if (log)
+      *log << "No rig model in the cache yet: building it once (the synthetic speech corpus, Viseme Space, the "
+              "reference visemes) into "
+           << source.string() << "\n";
     double seconds = 0;
-    model = buildAndWriteRigModel(defaults, {}, source, &log, seconds);
+    model = buildAndWriteRigModel(defaults, {}, source, log, seconds);
     char done[64];
     std::snprintf(done, sizeof done, "Rig model built in %.1f s\n", seconds);
-    log << done;
+    if (log) *log << done;
   }
   const rig::FaceModel& faces = rig::defaultFaceModel();
   if (!(model.faceSpace == faces.identity()) || model.referenceIds != faces.referenceIds())

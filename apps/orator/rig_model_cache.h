@@ -24,8 +24,9 @@ rig::RigModel buildAndWriteRigModel(const rig::RigModelInputs& inputs, const std
                                     const std::filesystem::path& path, std::ostream* progress, double& seconds);
 
 // The model a command uses: the file at `path`, or with an empty path the cached model of the
-// default inputs, built first (with a message on `log`) if there is none. The model must fit the
+// default inputs, built first (with a message and progress on `log`; null: silent) if there is
+// none. The model must fit the
 // default Face Space (face_model.h). Throws rig::RigModelFileError for a bad or mismatched file.
-rig::RigModel loadOrBuildRigModel(const std::filesystem::path& path, std::ostream& log);
+rig::RigModel loadOrBuildRigModel(const std::filesystem::path& path, std::ostream* log);
 
 }  // namespace orator::app

@@ -36,7 +36,7 @@ int runSnapshots(const SnapshotsOptions& options) {
     look = readShot(options.look_shot);
     writer = std::make_unique<render::DisplayPreviewWriter>(
         render::DisplayTransform{ocioConfigPath(), look.output.display, look.output.view});
-    model = loadOrBuildRigModel(options.model, std::cout);
+    model = loadOrBuildRigModel(options.model, options.quiet ? nullptr : &std::cout);
   } catch (const ShotValidationError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;

@@ -82,6 +82,13 @@ TEST_CASE(
   CHECK(std::filesystem::is_regular_file(fixture.folder / "out/ball.0001.exr"));
   std::filesystem::remove_all(fixture.folder / "out");
 
+  // Without --rig-model: the cached model, built the first time, silently with --quiet.
+  const ProcessResult quiet = runOrator("render --quiet --frames 1 --spp 1 " + shot);
+  CHECK(quiet.exit_status == 0);
+  CHECK(quiet.output.empty());
+  CHECK(std::distance(std::filesystem::directory_iterator(fixture.folder / "cache/orator"), {}) == 1);
+  std::filesystem::remove_all(fixture.folder / "out");
+
   std::ofstream(fixture.folder / "broken.bin", std::ios::binary) << "not a rig model";
   const ProcessResult broken = runOrator("render --frames 1 --spp 1 --rig-model " +
                                          quoted((fixture.folder / "broken.bin").string()) + " " + shot);
