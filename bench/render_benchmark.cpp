@@ -93,11 +93,11 @@ double replayRaw(const render::EmbreeScene& bvh, const std::vector<render::Recor
       rtcInitIntersectContext(&context);
       for (size_t i = r.begin(); i < r.end(); ++i) {
         const render::RecordedRay& q = rays[i];
-        RTCRayHit rh{};
-        rh.ray.org_x = q.origin.x(), rh.ray.org_y = q.origin.y(), rh.ray.org_z = q.origin.z();
-        rh.ray.dir_x = q.direction.x(), rh.ray.dir_y = q.direction.y(), rh.ray.dir_z = q.direction.z();
-        rh.ray.tnear = 0, rh.ray.tfar = q.t_far, rh.ray.time = q.time, rh.ray.mask = ~0u;
+        // The path tracer's own ray setup and masks (corneas let shadow rays through).
+        RTCRayHit rh;
+        render::setEmbreeRay(rh.ray, q.origin, q.direction, q.t_far, q.time, q.shadow ? render::kShadowRays : ~0u);
         rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
         if (q.shadow && occlusion_for_shadows) {
           rtcOccluded1(bvh.handle(), &context, &rh.ray);
           local += rh.ray.tfar < 0;
@@ -200,7 +200,8 @@ int main(int argc, char** argv) {
   render::RenderSettings recording = workload;
   recording.threads = 1;
   prepared.bvh().recordRays(&recorded);
-  const std::uint64_t workload_rays = render::renderFrame(prepared, recording).rays.total();
+  const render::RayCounts mix = render::renderFrame(prepared, recording).rays;
+  const std::uint64_t workload_rays = mix.total();
   prepared.bvh().recordRays(nullptr);
   std::vector<double> ratios, strict_ratios, tracer_rates, raw_rates, strict_rates;
   for (int round = 0; round < rounds; ++round) {
@@ -219,14 +220,15 @@ int main(int argc, char** argv) {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
   };
-  size_t shadow = 0;
-  for (const auto& r : recorded) shadow += r.shadow;
 
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   std::printf("\nframes:              %8.2f Mrays/s over the timed frames\n", total_rays / total_render * 1e-6);
-  std::printf("ratio workload:      %dx%d, %d spp: %zu rays (%.0f%% shadow), %d rounds\n", workload.width, workload.height,
-              workload.samples_per_pixel, recorded.size(), 100.0 * double(shadow) / double(recorded.size()), rounds);
+  const double all = double(mix.total());
+  std::printf("ratio workload:      %dx%d, %d spp: %zu rays (camera %.0f%%, bounce %.0f%%, shadow %.0f%%), %d rounds\n",
+              workload.width, workload.height, workload.samples_per_pixel, recorded.size(),
+              100.0 * double(mix.camera) / all, 100.0 * double(mix.bounce) / all, 100.0 * double(mix.shadow) / all,
+              rounds);
   std::printf("path tracer:         %8.2f Mrays/s (median; camera, bounce and shadow rays, %d thread(s))\n",
               median(tracer_rates) * 1e-6, threads);
   std::printf("raw Embree:          %8.2f Mrays/s (median; rtcIntersect1 on every recorded ray)\n", median(raw_rates) * 1e-6);

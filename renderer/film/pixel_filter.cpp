@@ -31,12 +31,4 @@ PixelFilter::PixelFilter(PixelFilterType type)
   }
 }
 
-float PixelFilter::sample1D(float u) const {
-  if (type_ == PixelFilterType::Box) return u - 0.5f;
-  const float position = u * kTableSize;
-  const int i = std::min(int(position), kTableSize - 1);
-  const float t = position - float(i);
-  return inverse_cdf_[i] + t * (inverse_cdf_[i + 1] - inverse_cdf_[i]);
-}
-
 }  // namespace orator::render

@@ -5,6 +5,7 @@
 // keeps pixels independent (and renders deterministic) at the price of slightly more noise
 // than splatting.
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <string>
 
@@ -22,7 +23,14 @@ class PixelFilter {
   float radius() const { return radius_; }
 
  private:
-  float sample1D(float u) const;
+  // Inline: two calls per camera sample.
+  float sample1D(float u) const {
+    if (type_ == PixelFilterType::Box) return u - 0.5f;
+    const float position = u * kTableSize;
+    const int i = std::min(int(position), kTableSize - 1);
+    const float t = position - float(i);
+    return inverse_cdf_[i] + t * (inverse_cdf_[i + 1] - inverse_cdf_[i]);
+  }
 
   static constexpr int kTableSize = 256;
   PixelFilterType type_;

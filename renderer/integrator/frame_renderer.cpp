@@ -7,6 +7,8 @@
 #include <tbb/task_arena.h>
 #include <xmmintrin.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <mutex>
@@ -54,6 +56,25 @@ struct TileContext {
   bool thin_lens;
 };
 
+// Camera rays are made a batch at a time and traced after: the camera makes four at once in SSE
+// lanes, the dependent chains of independent samples (scrambles, the filter table) overlap, and
+// a batch, one pixel's nearly coincident rays, is one 8-wide Embree packet. A batch ends where
+// adaptive sampling may stop, so every ray made is traced.
+constexpr int kCameraBatch = 8;
+static_assert(kCameraBatch <= 8, "EmbreeScene::intersect8 takes up to eight rays");
+static_assert(kCameraBatch % 4 == 0, "CameraRays::generate reads groups of four");
+
+// Where the batch starting at sample `first` ends: after kCameraBatch samples, at the last
+// sample, or where adaptive sampling next checks (after min_samples, then every kAdaptiveBatch).
+int cameraBatchEnd(const RenderSettings& settings, int first) {
+  int end = std::min(settings.samples_per_pixel, first + kCameraBatch);
+  if (settings.adaptive_threshold > 0) {
+    const int min = settings.adaptive_min_samples;
+    end = std::min(end, first < min ? min : min + ((first - min) / kAdaptiveBatch + 1) * kAdaptiveBatch);
+  }
+  return end;
+}
+
 void renderPixel(const TileContext& c, int x, int y, Film& film, RayCounts& rays) {
   const auto pixel = std::uint32_t(y) * std::uint32_t(film.width) + std::uint32_t(x);
   PixelStatistics radiance;
@@ -64,37 +85,57 @@ void renderPixel(const TileContext& c, int x, int y, Film& film, RayCounts& rays
   int object = -1, material = -1;
   int surface_hits = 0;
   const int spp = c.settings.samples_per_pixel;
-  for (int s = 0; s < spp; ++s) {
-    OwenSobolSampler sampler(c.settings.seed, std::uint32_t(c.settings.frame), pixel, std::uint32_t(s));
-    const Vec2 offset = c.filter.sampleOffset(sampler.next2D());
-    // Lens and time dimensions only where the camera uses them.
-    const Vec2 lens = c.thin_lens ? sampler.next2D() : Vec2(0.5f, 0.5f);
-    const float time = c.motion_blur ? sampler.next1D() : 0.0f;
-    Ray ray = c.camera.generate(float(x) + 0.5f + offset.x(), float(y) + 0.5f + offset.y(), lens);
-    ray.time = time;
-    const PathSample sample = c.tracer.trace(ray, c.camera, sampler, rays);
-    radiance.add(sample.radiance);
-    coverage += sample.covered ? 1.0f : 0.0f;
-    if (sample.hit_surface) {
-      ++surface_hits;
-      albedo += sample.albedo;
-      normal += sample.normal;
-      position += sample.position;
-      if (sample.depth < nearest) {
-        nearest = sample.depth;
-        object = sample.object;
-        material = sample.material;
+  const OwenSobolPixel pixel_seeds(c.settings.seed, std::uint32_t(c.settings.frame), pixel);
+  for (int first = 0; first < spp;) {
+    const int end = cameraBatchEnd(c.settings, first);
+    // The camera's dimensions, then its rays, each stage over the whole batch (zeroed: the
+    // camera reads whole groups of four).
+    std::array<OwenSobolSampler, kCameraBatch> samplers;
+    std::array<Vec2, kCameraBatch> lens_u{};
+    std::array<float, kCameraBatch> film_x{}, film_y{}, time_u{};
+    for (int s = first; s < end; ++s) {
+      const size_t k = size_t(s - first);
+      OwenSobolSampler& sampler = samplers[k] = OwenSobolSampler(pixel_seeds, std::uint32_t(s));
+      const Vec2 offset = c.filter.sampleOffset(sampler.next2D());
+      film_x[k] = float(x) + 0.5f + offset.x();
+      film_y[k] = float(y) + 0.5f + offset.y();
+      // Lens and time dimensions only where the camera uses them.
+      lens_u[k] = c.thin_lens ? sampler.next2D() : Vec2(0.5f, 0.5f);
+      time_u[k] = c.motion_blur ? sampler.next1D() : 0.0f;
+    }
+    std::array<Ray, kCameraBatch> camera_rays;
+    c.camera.generate(film_x.data(), film_y.data(), lens_u.data(), time_u.data(), end - first, camera_rays.data());
+    std::array<SurfaceHit, kCameraBatch> hits;
+    std::array<bool, kCameraBatch> found;
+    c.scene.bvh().intersect8(camera_rays.data(), end - first, std::numeric_limits<float>::infinity(), hits.data(),
+                             found.data());
+    for (int s = first; s < end; ++s) {
+      const size_t k = size_t(s - first);
+      const PathSample sample =
+          c.tracer.trace(camera_rays[k], found[k] ? &hits[k] : nullptr, c.camera, samplers[k], rays);
+      radiance.add(sample.radiance);
+      coverage += sample.covered ? 1.0f : 0.0f;
+      if (sample.hit_surface) {
+        ++surface_hits;
+        albedo += sample.albedo;
+        normal += sample.normal;
+        position += sample.position;
+        if (sample.depth < nearest) {
+          nearest = sample.depth;
+          object = sample.object;
+          material = sample.material;
+        }
       }
     }
-    const int taken = s + 1;
-    if (c.settings.adaptive_threshold > 0 && taken >= c.settings.adaptive_min_samples &&
-        (taken - c.settings.adaptive_min_samples) % kAdaptiveBatch == 0) {
+    first = end;
+    if (c.settings.adaptive_threshold > 0 && first >= c.settings.adaptive_min_samples &&
+        (first - c.settings.adaptive_min_samples) % kAdaptiveBatch == 0) {
       // A pixel whose samples so far are all alike (all black, say) has an error estimate of
       // zero that says nothing about a rare bright path still to come: it needs four times
       // the minimum before it may stop.
       const Color variance = radiance.varianceOfMean();
       const float error = std::sqrt(std::max(0.0f, luminance(variance)));
-      const bool informative = variance.maxCoeff() > 0 || taken >= 4 * c.settings.adaptive_min_samples;
+      const bool informative = variance.maxCoeff() > 0 || first >= 4 * c.settings.adaptive_min_samples;
       if (informative && error <= c.settings.adaptive_threshold * std::max(luminance(radiance.mean()), 1e-3f)) break;
     }
   }

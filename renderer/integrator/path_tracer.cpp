@@ -7,6 +7,7 @@
 #include "materials/material.h"
 #include "materials/shading_frame.h"
 #include "scene/ray_offset.h"
+#include "scene/unit_vector.h"
 
 namespace orator::render {
 namespace {
@@ -15,12 +16,17 @@ constexpr float kInfinity = std::numeric_limits<float>::infinity();
 constexpr int kRouletteStartDepth = 3;
 constexpr int kStratifiedBounces = 2;
 
+// Russian roulette begins after the stratified bounces, so only independent randoms carry its
+// number and the stratified bounces spend no sampler dimensions on it.
+static_assert(kStratifiedBounces < kRouletteStartDepth, "a stratified bounce would need a roulette number");
+
 // The random numbers one bounce uses.
 struct BounceRandoms {
-  float light_select, lobe, roulette;
+  float light_select, lobe;
   Vec2 light, bsdf;
+  float roulette = 1;  // independent bounces only
 
-  // From the sampler: three pairs (the two 1D choices share one; roulette needs no strata).
+  // From the sampler: three pairs (the two 1D choices share one).
   static BounceRandoms stratified(OwenSobolSampler& sampler) {
     BounceRandoms u;
     const Vec2 choices = sampler.next2D();
@@ -28,7 +34,6 @@ struct BounceRandoms {
     u.lobe = choices.y();
     u.light = sampler.next2D();
     u.bsdf = sampler.next2D();
-    u.roulette = sampler.next1D();
     return u;
   }
   static BounceRandoms independent(const OwenSobolSampler& sampler, const RenderSettings& settings, int bounce) {
@@ -99,7 +104,7 @@ SurfacePoint surfacePoint(const TriangleMesh& mesh, const SurfaceHit& hit, const
   s.geometric_normal = geometric.dot(ray.direction) < 0 ? geometric : Vec3(-geometric);
   s.shading_normal = s.geometric_normal;
   if (shading.squaredNorm() > 0)
-    s.shading_normal = shading.dot(s.geometric_normal) < 0 ? Vec3(-shading.normalized()) : Vec3(shading.normalized());
+    s.shading_normal = shading.dot(s.geometric_normal) < 0 ? Vec3(-unitVector(shading)) : unitVector(shading);
   return s;
 }
 
@@ -107,8 +112,8 @@ SurfacePoint surfacePoint(const TriangleMesh& mesh, const SurfaceHit& hit, const
 
 PathTracer::PathTracer(const FrameScene& scene, const RenderSettings& settings) : scene_(scene), settings_(settings) {}
 
-PathSample PathTracer::trace(const Ray& camera_ray, const CameraRays& camera, OwenSobolSampler& sampler,
-                             RayCounts& rays) const {
+PathSample PathTracer::traceFromFirstHit(const Ray& camera_ray, const SurfaceHit& first_hit, const CameraRays& camera,
+                                         OwenSobolSampler& sampler, RayCounts& rays) const {
   const SceneDescription& description = scene_.description();
   const LightSampler& lights = scene_.lights();
   const EnvironmentMap* environment = lights.environment();
@@ -124,13 +129,9 @@ PathSample PathTracer::trace(const Ray& camera_ray, const CameraRays& camera, Ow
   // the emission it finds gets its MIS share (the light-sampled share was already added),
   // but nothing more is sampled there (Cycles' "terminate on the next surface").
   bool last_segment = false;
-  ++rays.camera;
+  SurfaceHit hit = first_hit;
 
   for (int bounce = 0;; ++bounce) {
-    // The same dimensions every bounce, drawn up front, keep each bounce's samples stratified.
-    // Stratification pays on the first bounces; deeper ones draw cheap independent randoms.
-    const BounceRandoms u = bounce < kStratifiedBounces ? BounceRandoms::stratified(sampler)
-                                                        : BounceRandoms::independent(sampler, settings_, bounce);
     // `indirect`: light that reached the camera over more than one surface. Direct light is
     // never clamped, whether found by light sampling (at bounce 0) or by a BSDF ray (bounce 1).
     auto add = [&](const Color& contribution, bool indirect) {
@@ -142,14 +143,12 @@ PathSample PathTracer::trace(const Ray& camera_ray, const CameraRays& camera, Ow
       result.radiance += c;
     };
 
-    SurfaceHit hit;
-    if (!scene_.bvh().intersect(ray, kInfinity, hit)) {
-      if (environment) {
-        // Without MIS, light sampling alone accounts for the environment after the first bounce.
-        const float weight = bounce == 0 ? 1.0f : (mis ? powerHeuristic(previous_bsdf_pdf, lights.environmentPdf(ray.direction)) : 0.0f);
+    // The camera ray's hit is given; an escaped camera ray never gets here (trace()).
+    if (bounce > 0 && !scene_.bvh().intersect(ray, kInfinity, hit)) {
+      // Without MIS, light sampling alone accounts for the environment.
+      if (environment && mis) {
+        const float weight = powerHeuristic(previous_bsdf_pdf, lights.environmentPdf(ray.direction));
         if (weight > 0) add(environment->radiance(ray.direction) * weight, bounce > 1);
-      } else if (bounce == 0) {
-        result.radiance = description.background;
       }
       break;
     }
@@ -177,6 +176,11 @@ PathSample PathTracer::trace(const Ray& camera_ray, const CameraRays& camera, Ow
     }
 
     if (last_segment) break;
+    // The same dimensions every bounce keep each bounce's samples stratified; they are drawn
+    // only once the path has a surface to scatter from (most camera rays here miss).
+    // Stratification pays on the first bounces; deeper ones draw cheap independent randoms.
+    const BounceRandoms u = bounce < kStratifiedBounces ? BounceRandoms::stratified(sampler)
+                                                        : BounceRandoms::independent(sampler, settings_, bounce);
     const TriangleMesh& mesh = scene_.shadingMeshes()[geometry.index];
     const Material& material = *description.materials[size_t(mesh.material)];
     const SurfacePoint surface = surfacePoint(mesh, hit, ray);
@@ -211,7 +215,7 @@ PathSample PathTracer::trace(const Ray& camera_ray, const CameraRays& camera, Ow
             const Vec3 target = light->delta ? light->point : offsetRayOrigin(light->point, light->light_normal);
             direction = target - origin;
             distance = direction.norm();
-            direction /= distance;
+            direction *= 1.0f / distance;
           }
           ++rays.shadow;
           if (!scene_.bvh().occluded(origin, direction, distance, ray.time)) {
@@ -250,9 +254,9 @@ PathSample PathTracer::trace(const Ray& camera_ray, const CameraRays& camera, Ow
 
     const Vec3 wi_world = frame.toWorld(scattered->wi);
     const bool transmitted = wi_world.dot(surface.geometric_normal) < 0;
-    if (transmitted != scattered->wi.z() < 0) break;  // the shading normal's side disagrees (see NEE)
+    if (transmitted != (scattered->wi.z() < 0)) break;  // the shading normal's side disagrees (see NEE)
     ray.origin = offsetRayOrigin(surface.position, transmitted ? Vec3(-surface.geometric_normal) : surface.geometric_normal);
-    ray.direction = wi_world.normalized();
+    ray.direction = unitVector(wi_world);
     ++rays.bounce;
   }
   return result;

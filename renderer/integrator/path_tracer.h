@@ -25,9 +25,25 @@ class PathTracer {
  public:
   PathTracer(const FrameScene& scene, const RenderSettings& settings);
 
-  PathSample trace(const Ray& camera_ray, const CameraRays& camera, OwenSobolSampler& sampler, RayCounts& rays) const;
+  // The path of a camera ray from its first hit, which the caller traced (frame_renderer traces
+  // a pixel's camera rays as a packet); `first_hit` is null for a ray that escaped. Inline for
+  // those: most camera rays in a portrait escape, and the background is all there is to do.
+  PathSample trace(const Ray& camera_ray, const SurfaceHit* first_hit, const CameraRays& camera,
+                   OwenSobolSampler& sampler, RayCounts& rays) const {
+    ++rays.camera;
+    if (!first_hit) {
+      PathSample escaped;
+      const EnvironmentMap* environment = scene_.lights().environment();
+      escaped.radiance = environment ? environment->radiance(camera_ray.direction) : scene_.description().background;
+      return escaped;
+    }
+    return traceFromFirstHit(camera_ray, *first_hit, camera, sampler, rays);
+  }
 
  private:
+  PathSample traceFromFirstHit(const Ray& camera_ray, const SurfaceHit& first_hit, const CameraRays& camera,
+                               OwenSobolSampler& sampler, RayCounts& rays) const;
+
   const FrameScene& scene_;
   const RenderSettings& settings_;
 };

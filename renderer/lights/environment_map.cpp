@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sampling/sin_cos.h"
+
 namespace orator::render {
 namespace {
 
@@ -45,7 +47,8 @@ EnvironmentMap::EnvironmentMap(EnvironmentImage image, float intensity, float ro
       intensity_(intensity),
       cos_rotation_(std::cos(rotation_y_degrees * kPi / 180.0f)),
       sin_rotation_(std::sin(rotation_y_degrees * kPi / 180.0f)),
-      uniform_(image_.width == 1 && image_.height == 1) {
+      uniform_(image_.width == 1 && image_.height == 1),
+      uniform_radiance_(Color(image_.rgb[0], image_.rgb[1], image_.rgb[2]) * intensity_) {
   std::vector<float> weights(size_t(image_.width) * image_.height);
   double weighted_sum = 0, solid_angle = 0;
   for (int y = 0; y < image_.height; ++y) {
@@ -88,17 +91,13 @@ Color EnvironmentMap::texel(const Eigen::Vector2f& uv) const {
   return Color(p[0], p[1], p[2]) * intensity_;
 }
 
-Color EnvironmentMap::radiance(const Vec3& direction) const {
-  return uniform_ ? Color(Color(image_.rgb[0], image_.rgb[1], image_.rgb[2]) * intensity_) : texel(directionToUv(direction));
-}
-
 EnvironmentSample EnvironmentMap::sample(const Eigen::Vector2f& u) const {
   if (uniform_) {
     // Uniform on the sphere, matching pdf() = 1/4π.
     const float y = 1.0f - 2.0f * u.x();
     const float r = std::sqrt(std::max(0.0f, 1.0f - y * y));
-    const float phi = 2.0f * kPi * u.y();
-    return {Vec3(r * std::cos(phi), y, r * std::sin(phi)), radiance(Vec3::UnitY()), 1.0f / (4.0f * kPi)};
+    const SinCos phi = sinCos2Pi(u.y());
+    return {Vec3(r * phi.cos, y, r * phi.sin), radiance(Vec3::UnitY()), 1.0f / (4.0f * kPi)};
   }
   float pdf_uv = 0;
   const Eigen::Vector2f uv = distribution_.sample(u, &pdf_uv);

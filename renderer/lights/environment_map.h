@@ -36,7 +36,8 @@ class EnvironmentMap {
  public:
   EnvironmentMap(EnvironmentImage image, float intensity, float rotation_y_degrees);
 
-  Color radiance(const Vec3& direction) const;
+  // Inline for the uniform case: every escaped camera ray looks it up.
+  Color radiance(const Vec3& direction) const { return uniform_ ? uniform_radiance_ : texel(directionToUv(direction)); }
   EnvironmentSample sample(const Eigen::Vector2f& u) const;
   float pdf(const Vec3& direction) const;
   // Mean radiance over the sphere (luminance-weighted), for choosing among lights.
@@ -53,6 +54,7 @@ class EnvironmentMap {
   PiecewiseConstant2D distribution_;
   float average_luminance_ = 0;
   bool uniform_;  // a 1 × 1 image: constant radiance, uniform sampling, no trigonometry
+  Color uniform_radiance_;  // its radiance, intensity included
 };
 
 }  // namespace orator::render

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "sampling/sin_cos.h"
+
 namespace orator::render {
 namespace {
 
@@ -42,6 +44,8 @@ LightSampler::LightSampler(const SceneDescription& scene, float scene_radius_cm)
     const RectLight& r = rects_[i];
     const float area_m2 = rectAreaCm2(r) / kCm2PerM2;
     rect_radiance_.push_back(r.color * (r.power_w / (kPi * area_m2 * (r.two_sided ? 2.0f : 1.0f))));
+    rect_front_.push_back(r.half_u.cross(r.half_v).normalized());
+    rect_area_cm2_.push_back(rectAreaCm2(r));
     lights_.push_back({Kind::Rect, i});
     power.push_back(r.power_w * luminance(r.color));
   }
@@ -79,9 +83,7 @@ LightSampler::LightSampler(const SceneDescription& scene, float scene_radius_cm)
 }
 
 Color LightSampler::rectRadiance(size_t rect, const Vec3& towards_viewer) const {
-  const RectLight& r = rects_[rect];
-  const Vec3 front = r.half_u.cross(r.half_v);
-  if (!r.two_sided && front.dot(towards_viewer) <= 0) return Color::Zero();
+  if (!rects_[rect].two_sided && rect_front_[rect].dot(towards_viewer) <= 0) return Color::Zero();
   return rect_radiance_[rect];
 }
 
@@ -121,13 +123,13 @@ std::optional<LightSample> LightSampler::sample(const Vec3& p, float u_select, c
       const float d2 = to_light.squaredNorm();
       s.distance = std::sqrt(d2);
       if (s.distance <= 0) return std::nullopt;
-      s.wi = to_light / s.distance;
-      const Vec3 front = r.half_u.cross(r.half_v).normalized();
+      s.wi = to_light * (1.0f / s.distance);
+      const Vec3& front = rect_front_[entry.index];
       const float cos_light = -front.dot(s.wi);
       if (!r.two_sided && cos_light <= 0) return std::nullopt;
       s.light_normal = cos_light > 0 ? front : Vec3(-front);
       // Area measure → solid angle: d² / (|cos θ_l| A).
-      s.pdf = selection * d2 / (std::abs(cos_light) * rectAreaCm2(r));
+      s.pdf = selection * d2 / (std::abs(cos_light) * rect_area_cm2_[entry.index]);
       s.radiance = rect_radiance_[entry.index];
       return s;
     }
@@ -145,10 +147,10 @@ std::optional<LightSample> LightSampler::sample(const Vec3& p, float u_select, c
       const float one_minus_cos_max = (r2 / d2) / (1.0f + cos_max);
       const float cos_theta = 1.0f - u.x() * one_minus_cos_max;
       const float sin_theta = std::sqrt(std::max(0.0f, 1.0f - cos_theta * cos_theta));
-      const float phi = 2.0f * kPi * u.y();
+      const SinCos phi = sinCos2Pi(u.y());
       Vec3 t, b;
       basisAround(axis, t, b);
-      s.wi = (cos_theta * axis + sin_theta * (std::cos(phi) * t + std::sin(phi) * b)).normalized();
+      s.wi = (cos_theta * axis + sin_theta * (phi.cos * t + phi.sin * b)).normalized();
       // The nearer intersection of the ray with the sphere.
       const float along = s.wi.dot(to_center);
       const float disc = std::max(0.0f, r2 - (d2 - along * along));
@@ -177,7 +179,7 @@ float LightSampler::rectPdf(size_t rect, const Vec3& p, const Vec3& point_on_lig
   const float d2 = to_light.squaredNorm();
   const float cos_light = std::abs(light_normal.dot(to_light)) / std::sqrt(d2);
   if (cos_light <= 0) return 0.0f;
-  return rect_selection_[rect] * d2 / (cos_light * rectAreaCm2(rects_[rect]));
+  return rect_selection_[rect] * d2 / (cos_light * rect_area_cm2_[rect]);
 }
 
 float LightSampler::spherePdf(size_t sphere, const Vec3& p) const {

@@ -56,6 +56,8 @@ class LightSampler {
   std::vector<DistantLight> distants_;
   std::vector<RectLight> rects_;
   std::vector<Color> rect_radiance_;
+  std::vector<Vec3> rect_front_;  // unit normal of the emitting side (half_u × half_v)
+  std::vector<float> rect_area_cm2_;
   std::vector<SphereLight> spheres_;
   std::vector<Color> sphere_radiance_;
   std::optional<EnvironmentMap> environment_;

@@ -1,6 +1,7 @@
 #include "materials/diffuse_material.h"
 
 #include "materials/shading_frame.h"
+#include "sampling/concentric_disk.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,19 +13,6 @@ namespace {
 
 constexpr float kPi = 3.14159265358979323846f;
 constexpr float kInvPi = 1 / kPi;
-
-// Shirley & Chiu 1997, "A Low Distortion Map Between Disk and Square": the unit square onto the
-// unit disk, keeping strata compact (better for low-discrepancy samples than the polar map).
-Vec2 concentricDisk(const Vec2& u) {
-  const Vec2 p = 2 * u - Vec2::Ones();
-  if (p.x() == 0 && p.y() == 0) return Vec2::Zero();
-  if (std::abs(p.x()) > std::abs(p.y())) {
-    const float phi = (kPi / 4) * (p.y() / p.x());
-    return p.x() * Vec2(std::cos(phi), std::sin(phi));
-  }
-  const float phi = kPi / 2 - (kPi / 4) * (p.x() / p.y());
-  return p.y() * Vec2(std::cos(phi), std::sin(phi));
-}
 
 }  // namespace
 
@@ -46,7 +34,7 @@ float DiffuseMaterial::pdf(const Vec3& wo, const Vec3& wi) const {
 std::optional<MaterialSample> DiffuseMaterial::sample(const Vec3& wo, float, const Vec2& u) const {
   if (wo.z() == 0) return std::nullopt;
   // Malley's method: a uniform point on the disk lifted onto the hemisphere is cosine-distributed.
-  const Vec2 d = concentricDisk(u);
+  const Vec2 d = concentricSampleDisk(u);
   const float z = std::sqrt(std::max(0.0f, 1 - d.squaredNorm()));
   if (z == 0) return std::nullopt;
   MaterialSample s;

@@ -1,6 +1,7 @@
 #include "materials/microfacet_ggx.h"
 
 #include "materials/shading_frame.h"
+#include "sampling/sin_cos.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -61,10 +62,10 @@ Vec3 GgxDistribution::sampleVisibleNormal(const Vec3& w, const Vec2& u) const {
   // §4.2: a uniform point on the hemisphere's projected area (a disk, with the half hidden by the
   // view squeezed by s).
   const float r = std::sqrt(u.x());
-  const float phi = 2 * kPi * u.y();
-  const float p1 = r * std::cos(phi);
+  const SinCos phi = sinCos2Pi(u.y());
+  const float p1 = r * phi.cos;
   const float s = 0.5f * (1 + vh.z());
-  const float p2 = (1 - s) * std::sqrt(std::max(0.0f, 1 - p1 * p1)) + s * r * std::sin(phi);
+  const float p2 = (1 - s) * std::sqrt(std::max(0.0f, 1 - p1 * p1)) + s * r * phi.sin;
   // §4.3: lift it onto the hemisphere; §3.4: unstretch the normal.
   const Vec3 nh = p1 * t1 + p2 * t2 + std::sqrt(std::max(0.0f, 1 - p1 * p1 - p2 * p2)) * vh;
   return Vec3(alpha_x_ * nh.x(), alpha_y_ * nh.y(), std::max(0.0f, nh.z())).normalized();

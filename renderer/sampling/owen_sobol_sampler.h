@@ -7,6 +7,10 @@
 //
 // Every value is a pure function of (seed, frame, pixel, sample index, dimension): no state is
 // shared between pixels or threads, so images do not depend on the thread count.
+//
+//   const OwenSobolPixel pixel(seed, frame, pixel_index);
+//   OwenSobolSampler sampler(pixel, sample_index);
+//   const Eigen::Vector2f u = sampler.next2D();
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -17,10 +21,13 @@ namespace orator::render {
 
 namespace sobol_tables {
 
-// Byte-wise tables, so that bit reversal and the second Sobol dimension cost four look-ups
-// instead of a loop over 32 bits (the shuffled index has all 32 bits set at random).
+// Look-up tables, so that bit reversal and the second Sobol dimension cost a few look-ups
+// instead of a loop over 32 bits (the shuffled index has all 32 bits set at random): 12 bits
+// at a time for reversal (8 KiB; every sample point reverses three times), a byte at a time for
+// the second dimension.
 struct Tables {
   std::array<std::uint8_t, 256> reversed_byte{};
+  std::array<std::uint16_t, 4096> reversed_12_bits{};
   std::array<std::array<std::uint32_t, 256>, 4> second_dimension{};  // per byte position of the index
   // The same, with each entry bit-reversed: XOR commutes with reversal, so this gives
   // reverseBits(sobolSecondDimension(i)) without the reversal.
@@ -30,6 +37,11 @@ struct Tables {
       unsigned r = 0;
       for (int i = 0; i < 8; ++i) r |= ((b >> i) & 1U) << (7 - i);
       reversed_byte[b] = std::uint8_t(r);
+    }
+    for (unsigned b = 0; b < 4096; ++b) {
+      unsigned r = 0;
+      for (int i = 0; i < 12; ++i) r |= ((b >> i) & 1U) << (11 - i);
+      reversed_12_bits[b] = std::uint16_t(r);
     }
     // The generator matrix's columns: v_0 = 2^31, v_{i+1} = v_i ^ (v_i >> 1).
     std::array<std::uint32_t, 32> column{};
@@ -54,9 +66,9 @@ inline constexpr Tables kTables{};
 }  // namespace sobol_tables
 
 inline std::uint32_t reverseBits(std::uint32_t x) {
-  const auto& r = sobol_tables::kTables.reversed_byte;
-  return (std::uint32_t(r[x & 0xffU]) << 24) | (std::uint32_t(r[(x >> 8) & 0xffU]) << 16) |
-         (std::uint32_t(r[(x >> 16) & 0xffU]) << 8) | std::uint32_t(r[x >> 24]);
+  const auto& r12 = sobol_tables::kTables.reversed_12_bits;
+  return (std::uint32_t(r12[x & 0xfffU]) << 20) | (std::uint32_t(r12[(x >> 12) & 0xfffU]) << 8) |
+         std::uint32_t(sobol_tables::kTables.reversed_byte[x >> 24]);
 }
 
 // The second Sobol dimension (the first is the bit-reversed index).
@@ -86,12 +98,43 @@ inline std::uint32_t nestedUniformScramble(std::uint32_t x, std::uint32_t seed) 
   return reverseBits(laineKarrasPermutation(reverseBits(x), seed));
 }
 
+// What a pixel's samples share: the scramble and shuffle seeds of its dimension pairs, which
+// depend on (seed, frame, pixel, pair) only. A renderer makes one per pixel and a sampler per
+// sample from it.
+class OwenSobolPixel {
+ public:
+  // Pairs whose seeds are computed up front: as many as a camera sample (filter, lens, time)
+  // and its two stratified bounces (three pairs each) draw; later ones are hashed on demand.
+  static constexpr std::uint32_t kPrecomputedPairs = 9;
+
+  OwenSobolPixel(std::uint32_t seed, std::uint32_t frame, std::uint32_t pixel)
+      : key_(hash32(hash32(hash32(seed) ^ frame) ^ pixel)) {
+    for (std::uint32_t pair = 0; pair < kPrecomputedPairs; ++pair) pair_seeds_[pair] = pairSeedOf(key_, pair);
+  }
+
+  std::uint32_t key() const { return key_; }
+  std::uint32_t pairSeed(std::uint32_t pair) const {
+    return pair < kPrecomputedPairs ? pair_seeds_[pair] : pairSeedOf(key_, pair);
+  }
+
+ private:
+  static std::uint32_t pairSeedOf(std::uint32_t pixel_key, std::uint32_t pair) {
+    return hash32(pixel_key ^ hash32(pair * 0x9e3779b9U + 1U));
+  }
+
+  std::uint32_t key_;
+  std::array<std::uint32_t, kPrecomputedPairs> pair_seeds_;
+};
+
+// One sample of a pixel: its dimension pairs in order. It refers to its OwenSobolPixel, which
+// must outlive it (a temporary pixel is refused), and is cheap to copy.
 class OwenSobolSampler {
  public:
-  OwenSobolSampler(std::uint32_t seed, std::uint32_t frame, std::uint32_t pixel, std::uint32_t sample_index)
-      : pixel_key_(hash32(hash32(hash32(seed) ^ frame) ^ pixel)),
-        index_(sample_index),
-        reversed_index_(reverseBits(sample_index)) {}
+  // A placeholder to assign a sampler to (arrays of them); it must not draw.
+  OwenSobolSampler() = default;
+  OwenSobolSampler(const OwenSobolPixel& pixel, std::uint32_t sample_index)
+      : pixel_(&pixel), index_(sample_index), reversed_index_(reverseBits(sample_index)) {}
+  OwenSobolSampler(const OwenSobolPixel&& pixel, std::uint32_t sample_index) = delete;
 
   // The next pair of dimensions, in [0, 1)².
   Eigen::Vector2f next2D() { return point(pair_++); }
@@ -99,18 +142,18 @@ class OwenSobolSampler {
   float next1D() { return first(pair_++); }
 
   // A key unique to this (seed, frame, pixel, sample), to seed independent randoms from.
-  std::uint32_t key() const { return hash32(pixel_key_ ^ hash32(index_ + 0x632be5abU)); }
+  std::uint32_t key() const { return hash32(pixel_->key() ^ hash32(index_ + 0x632be5abU)); }
 
   // The pair `pair` of this sample, without advancing: for callers that number dimensions.
   // Algebraically Burley's shuffled, scrambled (0,2) point; the bit reversals that cancel are
   // left out: nestedUniformScramble(reverseBits(s)) is reverseBits(LK(s)), and the scramble of
   // the second dimension starts from its reversed table.
   Eigen::Vector2f point(std::uint32_t pair) const {
-    const std::uint32_t seed = pairSeed(pair);
+    const std::uint32_t seed = pixel_->pairSeed(pair);
     const std::uint32_t shuffled = shuffledIndex(seed);
-    const std::uint32_t x = reverseBits(laineKarrasPermutation(shuffled, seed + kXSeedOffset));
-    const std::uint32_t y = reverseBits(laineKarrasPermutation(sobolSecondDimensionReversed(shuffled), seed + kYSeedOffset));
-    return {toUnitFloat(x), toUnitFloat(y)};
+    const std::uint32_t x = laineKarrasPermutation(shuffled, seed + kXSeedOffset);
+    const std::uint32_t y = laineKarrasPermutation(sobolSecondDimensionReversed(shuffled), seed + kYSeedOffset);
+    return {unitFloatOfReversed(x), unitFloatOfReversed(y)};
   }
 
  private:
@@ -119,23 +162,25 @@ class OwenSobolSampler {
     return reverseBits(laineKarrasPermutation(reversed_index_, seed));
   }
   float first(std::uint32_t pair) const {
-    const std::uint32_t seed = pairSeed(pair);
+    const std::uint32_t seed = pixel_->pairSeed(pair);
     const std::uint32_t shuffled = shuffledIndex(seed);
-    return toUnitFloat(reverseBits(laineKarrasPermutation(shuffled, seed + kXSeedOffset)));
+    return unitFloatOfReversed(laineKarrasPermutation(shuffled, seed + kXSeedOffset));
   }
   // The shuffle and the two scrambles of a pair need distinct seeds; the Laine-Karras hash
   // mixes any difference, so offsets by large odd constants do (Burley 2020 §5 hashes instead,
   // which costs two more hashes a point).
   static constexpr std::uint32_t kXSeedOffset = 0x9e3779b9U, kYSeedOffset = 0x7f4a7c15U;
-  std::uint32_t pairSeed(std::uint32_t pair) const { return hash32(pixel_key_ ^ hash32(pair * 0x9e3779b9U + 1U)); }
-  static float toUnitFloat(std::uint32_t bits) {
-    // The top 24 bits: exactly representable, and strictly below 1.
-    return float(bits >> 8) * (1.0f / 16777216.0f);
+  // The top 24 bits of reverseBits(bits), as a float in [0, 1): exactly representable and
+  // strictly below 1. They are the low 24 bits of `bits` reversed: two 12-bit look-ups.
+  static float unitFloatOfReversed(std::uint32_t bits) {
+    const auto& r12 = sobol_tables::kTables.reversed_12_bits;
+    const std::uint32_t top24 = (std::uint32_t(r12[bits & 0xfffU]) << 12) | std::uint32_t(r12[(bits >> 12) & 0xfffU]);
+    return float(std::int32_t(top24)) * (1.0f / 16777216.0f);
   }
 
-  std::uint32_t pixel_key_;
-  std::uint32_t index_;
-  std::uint32_t reversed_index_;
+  const OwenSobolPixel* pixel_ = nullptr;
+  std::uint32_t index_ = 0;
+  std::uint32_t reversed_index_ = 0;
   std::uint32_t pair_ = 0;
 };
 

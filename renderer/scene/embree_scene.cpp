@@ -2,16 +2,10 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
 namespace orator::render {
-namespace {
-// Embree ray masks: a ray sees a geometry when their masks share a bit.
-constexpr unsigned kCameraAndBounceRays = 1u, kShadowRays = 2u;
-}  // namespace
-
 std::string embreeDeviceConfig() {
   const char* isa = std::getenv("ORATOR_EMBREE_ISA");
   return std::string("isa=") + (isa && *isa ? isa : "avx2");
@@ -146,52 +140,44 @@ void EmbreeScene::commit() {
   check("building the BVH");
 }
 
-bool EmbreeScene::intersect(const Ray& ray, float t_far, SurfaceHit& hit) const {
-  if (ray_log_) ray_log_->push_back({ray.origin, ray.direction, t_far, ray.time, false});
+void EmbreeScene::intersect8(const Ray* rays, int count, float t_far, SurfaceHit* hits, bool* found) const {
+  alignas(32) int valid[8];
+  alignas(32) RTCRayHit8 rh;
+  for (int k = 0; k < 8; ++k) {
+    valid[k] = k < count ? -1 : 0;
+    if (k >= count) continue;
+    const Ray& ray = rays[k];
+    if (ray_log_) ray_log_->push_back({ray.origin, ray.direction, t_far, ray.time, false});
+    rh.ray.org_x[k] = ray.origin.x();
+    rh.ray.org_y[k] = ray.origin.y();
+    rh.ray.org_z[k] = ray.origin.z();
+    rh.ray.tnear[k] = 0.0f;
+    rh.ray.dir_x[k] = ray.direction.x();
+    rh.ray.dir_y[k] = ray.direction.y();
+    rh.ray.dir_z[k] = ray.direction.z();
+    rh.ray.time[k] = ray.time;
+    rh.ray.tfar[k] = t_far;
+    rh.ray.mask[k] = ~0u;
+    rh.ray.id[k] = 0;
+    rh.ray.flags[k] = 0;
+    rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+  }
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRayHit rh{};
-  rh.ray.org_x = ray.origin.x();
-  rh.ray.org_y = ray.origin.y();
-  rh.ray.org_z = ray.origin.z();
-  rh.ray.dir_x = ray.direction.x();
-  rh.ray.dir_y = ray.direction.y();
-  rh.ray.dir_z = ray.direction.z();
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar = t_far;
-  rh.ray.time = ray.time;
-  rh.ray.mask = ~0u;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(scene_, &context, &rh);
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
-  hit.t = rh.ray.tfar;
-  hit.geometric_normal = Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z).normalized();
-  // On an instance, the top-level id is the instance's; the normal is in the part's space.
-  hit.geometry = rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID ? rh.hit.instID[0] : rh.hit.geomID;
-  hit.primitive = rh.hit.primID;
-  hit.u = rh.hit.u;
-  hit.v = rh.hit.v;
-  return true;
-}
-
-bool EmbreeScene::occluded(const Vec3& origin, const Vec3& direction, float t_far, float time) const {
-  if (ray_log_) ray_log_->push_back({origin, direction, t_far, time, true});
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRay ray{};
-  ray.org_x = origin.x();
-  ray.org_y = origin.y();
-  ray.org_z = origin.z();
-  ray.dir_x = direction.x();
-  ray.dir_y = direction.y();
-  ray.dir_z = direction.z();
-  ray.tnear = 0.0f;
-  ray.tfar = t_far;
-  ray.time = time;
-  ray.mask = kShadowRays;
-  rtcOccluded1(scene_, &context, &ray);
-  return ray.tfar == -std::numeric_limits<float>::infinity();
+  rtcIntersect8(valid, scene_, &context, &rh);
+  for (int k = 0; k < count; ++k) {
+    found[k] = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+    if (!found[k]) continue;
+    SurfaceHit& hit = hits[k];
+    hit.t = rh.ray.tfar[k];
+    hit.geometric_normal = unitVector(Vec3(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]));
+    // On an instance, the top-level id is the instance's; the normal is in the part's space.
+    hit.geometry = rh.hit.instID[0][k] != RTC_INVALID_GEOMETRY_ID ? rh.hit.instID[0][k] : rh.hit.geomID[k];
+    hit.primitive = rh.hit.primID[k];
+    hit.u = rh.hit.u[k];
+    hit.v = rh.hit.v[k];
+  }
 }
 
 }  // namespace orator::render

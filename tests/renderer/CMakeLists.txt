@@ -4,6 +4,7 @@ orator_add_test_executable(renderer_tests
     color/display_preview_test.cpp
     sampling/owen_sobol_sampler_test.cpp
     sampling/piecewise_constant_test.cpp
+    sampling/sin_cos_test.cpp
     lights/environment_map_test.cpp
     lights/blackbody_test.cpp
     scene/subdivision_refiner_test.cpp
