@@ -4,6 +4,7 @@ add_library(orator_renderer STATIC
   scene/embree_scene.cpp
   scene/subdivision_refiner.cpp
   scene/frame_scene.cpp
+  sampling/owen_sobol_batch.cpp
   sampling/piecewise_constant.cpp
   lights/blackbody.cpp
   lights/environment_map.cpp

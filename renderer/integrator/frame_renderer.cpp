@@ -15,6 +15,7 @@
 
 #include "film/pixel_filter.h"
 #include "integrator/path_tracer.h"
+#include "sampling/owen_sobol_batch.h"
 
 namespace orator::render {
 namespace {
@@ -91,17 +92,21 @@ void renderPixel(const TileContext& c, int x, int y, Film& film, RayCounts& rays
     // The camera's dimensions, then its rays, each stage over the whole batch (zeroed: the
     // camera reads whole groups of four).
     std::array<OwenSobolSampler, kCameraBatch> samplers;
-    std::array<Vec2, kCameraBatch> lens_u{};
+    std::array<Vec2, kCameraBatch> filter_u, lens_u;
+    lens_u.fill(Vec2(0.5f, 0.5f));  // the lens centre, for a pinhole
     std::array<float, kCameraBatch> film_x{}, film_y{}, time_u{};
-    for (int s = first; s < end; ++s) {
-      const size_t k = size_t(s - first);
-      OwenSobolSampler& sampler = samplers[k] = OwenSobolSampler(pixel_seeds, std::uint32_t(s));
-      const Vec2 offset = c.filter.sampleOffset(sampler.next2D());
-      film_x[k] = float(x) + 0.5f + offset.x();
-      film_y[k] = float(y) + 0.5f + offset.y();
-      // Lens and time dimensions only where the camera uses them.
-      lens_u[k] = c.thin_lens ? sampler.next2D() : Vec2(0.5f, 0.5f);
-      time_u[k] = c.motion_blur ? sampler.next1D() : 0.0f;
+    const int count = end - first;
+    // The filter's pair, then the lens's where the camera has one, for the whole batch.
+    owenSobolPoints(pixel_seeds, 0, std::uint32_t(first), count, filter_u.data());
+    if (c.thin_lens) owenSobolPoints(pixel_seeds, 1, std::uint32_t(first), count, lens_u.data());
+    for (int k = 0; k < count; ++k) {
+      OwenSobolSampler& sampler = samplers[size_t(k)] = OwenSobolSampler(pixel_seeds, std::uint32_t(first + k));
+      sampler.skipPairs(c.thin_lens ? 2 : 1);
+      const Vec2 offset = c.filter.sampleOffset(filter_u[size_t(k)]);
+      film_x[size_t(k)] = float(x) + 0.5f + offset.x();
+      film_y[size_t(k)] = float(y) + 0.5f + offset.y();
+      // The time dimension only where the camera uses it.
+      time_u[size_t(k)] = c.motion_blur ? sampler.next1D() : 0.0f;
     }
     std::array<Ray, kCameraBatch> camera_rays;
     c.camera.generate(film_x.data(), film_y.data(), lens_u.data(), time_u.data(), end - first, camera_rays.data());

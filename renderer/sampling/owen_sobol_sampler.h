@@ -130,6 +130,11 @@ class OwenSobolPixel {
 // must outlive it (a temporary pixel is refused), and is cheap to copy.
 class OwenSobolSampler {
  public:
+  // The shuffle and the two scrambles of a pair need distinct seeds; the Laine-Karras hash
+  // mixes any difference, so offsets by large odd constants do (Burley 2020 §5 hashes instead,
+  // which costs two more hashes a point).
+  static constexpr std::uint32_t kXSeedOffset = 0x9e3779b9U, kYSeedOffset = 0x7f4a7c15U;
+
   // A placeholder to assign a sampler to (arrays of them); it must not draw.
   OwenSobolSampler() = default;
   OwenSobolSampler(const OwenSobolPixel& pixel, std::uint32_t sample_index)
@@ -140,6 +145,10 @@ class OwenSobolSampler {
   Eigen::Vector2f next2D() { return point(pair_++); }
   // One value; it uses up a pair of its own so that 1D and 2D draws stay stratified.
   float next1D() { return first(pair_++); }
+
+  // Moves past pairs drawn for this sample elsewhere (owen_sobol_batch.h draws the camera's
+  // pairs of a batch of samples at once).
+  void skipPairs(std::uint32_t count) { pair_ += count; }
 
   // A key unique to this (seed, frame, pixel, sample), to seed independent randoms from.
   std::uint32_t key() const { return hash32(pixel_->key() ^ hash32(index_ + 0x632be5abU)); }
@@ -166,10 +175,6 @@ class OwenSobolSampler {
     const std::uint32_t shuffled = shuffledIndex(seed);
     return unitFloatOfReversed(laineKarrasPermutation(shuffled, seed + kXSeedOffset));
   }
-  // The shuffle and the two scrambles of a pair need distinct seeds; the Laine-Karras hash
-  // mixes any difference, so offsets by large odd constants do (Burley 2020 §5 hashes instead,
-  // which costs two more hashes a point).
-  static constexpr std::uint32_t kXSeedOffset = 0x9e3779b9U, kYSeedOffset = 0x7f4a7c15U;
   // The top 24 bits of reverseBits(bits), as a float in [0, 1): exactly representable and
   // strictly below 1. They are the low 24 bits of `bits` reversed: two 12-bit look-ups.
   static float unitFloatOfReversed(std::uint32_t bits) {

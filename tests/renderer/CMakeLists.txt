@@ -3,6 +3,7 @@ orator_add_test_executable(renderer_tests
     film/exr_writer_test.cpp
     color/display_preview_test.cpp
     sampling/owen_sobol_sampler_test.cpp
+    sampling/owen_sobol_batch_test.cpp
     sampling/piecewise_constant_test.cpp
     sampling/sin_cos_test.cpp
     lights/environment_map_test.cpp
