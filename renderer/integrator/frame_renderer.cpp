@@ -109,13 +109,12 @@ void renderPixel(const TileContext& c, int x, int y, Film& film, RayCounts& rays
       time_u[size_t(k)] = c.motion_blur ? sampler.next1D() : 0.0f;
     }
     std::array<Ray, kCameraBatch> camera_rays;
-    c.camera.generate(film_x.data(), film_y.data(), lens_u.data(), time_u.data(), end - first, camera_rays.data());
+    c.camera.generate(film_x.data(), film_y.data(), lens_u.data(), time_u.data(), count, camera_rays.data());
     std::array<SurfaceHit, kCameraBatch> hits;
     std::array<bool, kCameraBatch> found;
-    c.scene.bvh().intersect8(camera_rays.data(), end - first, std::numeric_limits<float>::infinity(), hits.data(),
+    c.scene.bvh().intersect8(camera_rays.data(), count, std::numeric_limits<float>::infinity(), hits.data(),
                              found.data());
-    for (int s = first; s < end; ++s) {
-      const size_t k = size_t(s - first);
+    for (size_t k = 0; k < size_t(count); ++k) {
       const PathSample sample =
           c.tracer.trace(camera_rays[k], found[k] ? &hits[k] : nullptr, c.camera, samplers[k], rays);
       radiance.add(sample.radiance);

@@ -10,6 +10,7 @@ orator_add_test_executable(renderer_tests
     lights/blackbody_test.cpp
     scene/subdivision_refiner_test.cpp
     scene/frame_scene_test.cpp
+    scene/camera_rays_test.cpp
     integrator/path_tracer_test.cpp
   LIBRARIES orator_renderer OpenImageIO::OpenImageIO)
 target_include_directories(renderer_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
