@@ -1,5 +1,7 @@
 #include "film/pixel_filter.h"
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -8,7 +10,23 @@ namespace orator::render {
 namespace {
 constexpr float kGaussianSigma = 0.5f;
 constexpr float kGaussianRadius = 1.5f;
+
+// sample1D's table interpolation in eight lanes: the same operations in the same order.
+__attribute__((target("avx2"))) void interpolate8(const float* table, int table_size, const float* u, float* out) {
+  const __m256 position = _mm256_mul_ps(_mm256_loadu_ps(u), _mm256_set1_ps(float(table_size)));
+  const __m256i i = _mm256_min_epi32(_mm256_cvttps_epi32(position), _mm256_set1_epi32(table_size - 1));
+  const __m256 t = _mm256_sub_ps(position, _mm256_cvtepi32_ps(i));
+  const __m256 a = _mm256_i32gather_ps(table, i, 4);
+  const __m256 b = _mm256_i32gather_ps(table + 1, i, 4);
+  _mm256_storeu_ps(out, _mm256_add_ps(a, _mm256_mul_ps(t, _mm256_sub_ps(b, a))));
+}
 }  // namespace
+
+void PixelFilter::sampleOffsets8(const float* u, float* offsets) const {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (type_ == PixelFilterType::Gaussian && avx2) return interpolate8(inverse_cdf_.data(), kTableSize, u, offsets);
+  for (int k = 0; k < 8; ++k) offsets[k] = sample1D(u[k]);
+}
 
 PixelFilter::PixelFilter(PixelFilterType type)
     : type_(type), radius_(type == PixelFilterType::Box ? 0.5f : kGaussianRadius) {

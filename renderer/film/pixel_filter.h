@@ -20,6 +20,9 @@ class PixelFilter {
 
   // Offset from the pixel centre, in pixels, for a uniform 2D sample.
   Eigen::Vector2f sampleOffset(const Eigen::Vector2f& u) const { return {sample1D(u.x()), sample1D(u.y())}; }
+  // One offset coordinate for each of eight uniform values, as sampleOffset gives it, bit for
+  // bit: a camera batch's in AVX2 lanes where the CPU has them.
+  void sampleOffsets8(const float* u, float* offsets) const;
   float radius() const { return radius_; }
 
  private:

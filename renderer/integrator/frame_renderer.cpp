@@ -62,7 +62,7 @@ struct TileContext {
 // a batch, one pixel's nearly coincident rays, is one 8-wide Embree packet. A batch ends where
 // adaptive sampling may stop, so every ray made is traced.
 constexpr int kCameraBatch = 8;
-static_assert(kCameraBatch <= 8, "EmbreeScene::intersect8 takes up to eight rays");
+static_assert(kCameraBatch == 8, "EmbreeScene::intersect8, SobolPairLanes and sampleOffsets8 are eight wide");
 static_assert(kCameraBatch % 4 == 0, "CameraRays::generate reads groups of four");
 
 // Where the batch starting at sample `first` ends: after kCameraBatch samples, at the last
@@ -87,36 +87,45 @@ void renderPixel(const TileContext& c, int x, int y, Film& film, RayCounts& rays
   int surface_hits = 0;
   const int spp = c.settings.samples_per_pixel;
   const OwenSobolPixel pixel_seeds(c.settings.seed, std::uint32_t(c.settings.frame), pixel);
+  // The camera's pairs: the filter's, then the lens's where the camera has one; then the time's.
+  const int camera_pairs = c.thin_lens ? 2 : 1;
   for (int first = 0; first < spp;) {
     const int end = cameraBatchEnd(c.settings, first);
-    // The camera's dimensions, then its rays, each stage over the whole batch (zeroed: the
-    // camera reads whole groups of four).
-    std::array<OwenSobolSampler, kCameraBatch> samplers;
-    std::array<Vec2, kCameraBatch> filter_u, lens_u;
-    lens_u.fill(Vec2(0.5f, 0.5f));  // the lens centre, for a pinhole
-    std::array<float, kCameraBatch> film_x{}, film_y{}, time_u{};
     const int count = end - first;
-    // The filter's pair, then the lens's where the camera has one, for the whole batch.
-    owenSobolPoints(pixel_seeds, 0, std::uint32_t(first), count, filter_u.data());
-    if (c.thin_lens) owenSobolPoints(pixel_seeds, 1, std::uint32_t(first), count, lens_u.data());
-    for (int k = 0; k < count; ++k) {
-      OwenSobolSampler& sampler = samplers[size_t(k)] = OwenSobolSampler(pixel_seeds, std::uint32_t(first + k));
-      sampler.skipPairs(c.thin_lens ? 2 : 1);
-      const Vec2 offset = c.filter.sampleOffset(filter_u[size_t(k)]);
-      film_x[size_t(k)] = float(x) + 0.5f + offset.x();
-      film_y[size_t(k)] = float(y) + 0.5f + offset.y();
-      // The time dimension only where the camera uses it.
-      time_u[size_t(k)] = c.motion_blur ? sampler.next1D() : 0.0f;
+    // The camera's dimensions, then its rays, each stage over the whole batch in SIMD lanes
+    // (the lanes past `count` are computed and not used).
+    SobolPairLanes pairs[2];
+    owenSobolLanes(pixel_seeds, 0, camera_pairs, std::uint32_t(first), pairs);
+    SobolPairLanes& lens = pairs[1];
+    if (!c.thin_lens) {  // a pinhole: the lens centre
+      std::fill_n(lens.x, kCameraBatch, 0.5f);
+      std::fill_n(lens.y, kCameraBatch, 0.5f);
     }
+    alignas(32) float film_x[kCameraBatch], film_y[kCameraBatch], time_u[kCameraBatch] = {};
+    c.filter.sampleOffsets8(pairs[0].x, film_x);
+    c.filter.sampleOffsets8(pairs[0].y, film_y);
+    for (int k = 0; k < kCameraBatch; ++k) {
+      film_x[k] = (float(x) + 0.5f) + film_x[k];
+      film_y[k] = (float(y) + 0.5f) + film_y[k];
+    }
+    // The time dimension only where the camera uses it.
+    if (c.motion_blur)
+      for (int k = 0; k < count; ++k) {
+        OwenSobolSampler sampler(pixel_seeds, std::uint32_t(first + k));
+        sampler.skipPairs(std::uint32_t(camera_pairs));
+        time_u[k] = sampler.next1D();
+      }
     std::array<Ray, kCameraBatch> camera_rays;
-    c.camera.generate(film_x.data(), film_y.data(), lens_u.data(), time_u.data(), count, camera_rays.data());
+    c.camera.generate(film_x, film_y, lens.x, lens.y, time_u, count, camera_rays.data());
     std::array<SurfaceHit, kCameraBatch> hits;
     std::array<bool, kCameraBatch> found;
     c.scene.bvh().intersect8(camera_rays.data(), count, std::numeric_limits<float>::infinity(), hits.data(),
                              found.data());
     for (size_t k = 0; k < size_t(count); ++k) {
-      const PathSample sample =
-          c.tracer.trace(camera_rays[k], found[k] ? &hits[k] : nullptr, c.camera, samplers[k], rays);
+      // A sample's sampler goes on after the camera's dimensions; an escaped ray draws none.
+      OwenSobolSampler sampler(pixel_seeds, std::uint32_t(first) + std::uint32_t(k));
+      sampler.skipPairs(std::uint32_t(camera_pairs + (c.motion_blur ? 1 : 0)));
+      const PathSample sample = c.tracer.trace(camera_rays[k], found[k] ? &hits[k] : nullptr, c.camera, sampler, rays);
       radiance.add(sample.radiance);
       coverage += sample.covered ? 1.0f : 0.0f;
       if (sample.hit_surface) {

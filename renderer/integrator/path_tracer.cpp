@@ -6,6 +6,7 @@
 
 #include "materials/material.h"
 #include "materials/shading_frame.h"
+#include "sampling/owen_sobol_batch.h"
 #include "scene/ray_offset.h"
 #include "scene/unit_vector.h"
 
@@ -26,14 +27,15 @@ struct BounceRandoms {
   Vec2 light, bsdf;
   float roulette = 1;  // independent bounces only
 
-  // From the sampler: three pairs (the two 1D choices share one).
+  // From the sampler: three pairs (the two 1D choices share one), drawn together in SIMD lanes.
   static BounceRandoms stratified(OwenSobolSampler& sampler) {
+    Vec2 pairs[3];
+    owenSobolNextPairs(sampler, 3, pairs);
     BounceRandoms u;
-    const Vec2 choices = sampler.next2D();
-    u.light_select = choices.x();
-    u.lobe = choices.y();
-    u.light = sampler.next2D();
-    u.bsdf = sampler.next2D();
+    u.light_select = pairs[0].x();
+    u.lobe = pairs[0].y();
+    u.light = pairs[1];
+    u.bsdf = pairs[2];
     return u;
   }
   static BounceRandoms independent(const OwenSobolSampler& sampler, const RenderSettings& settings, int bounce) {

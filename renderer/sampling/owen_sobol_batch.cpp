@@ -24,22 +24,30 @@ __attribute__((target("avx2"))) __m256i reverseBits8(__m256i x) {
   return _mm256_or_si256(_mm256_slli_epi16(low, 4), high);
 }
 
-__attribute__((target("avx2"))) __m256i laineKarras8(__m256i x, std::uint32_t seed) {
-  x = _mm256_add_epi32(x, _mm256_set1_epi32(int(seed)));
+// laineKarrasPermutation, a seed per lane.
+__attribute__((target("avx2"))) __m256i laineKarras8(__m256i x, __m256i seed) {
+  x = _mm256_add_epi32(x, seed);
   for (const std::uint32_t c : {0x6c50b47cU, 0xb82f1e52U, 0xc7afe638U, 0x8d22f6e6U})
     x = _mm256_xor_si256(x, _mm256_mullo_epi32(x, _mm256_set1_epi32(int(c))));
   return x;
 }
 
-__attribute__((target("avx2"))) __m256i secondDimensionReversed8(__m256i index) {
+__attribute__((target("avx2"))) __m256i broadcast8(std::uint32_t x) { return _mm256_set1_epi32(int(x)); }
+
+__attribute__((target("avx2"))) __m128i secondDimensionReversed4(__m128i index) {
   const auto& t = sobol_tables::kTables.second_dimension_reversed;
-  const __m256i byte = _mm256_set1_epi32(0xff);
-  __m256i y = _mm256_setzero_si256();
+  const __m128i byte = _mm_set1_epi32(0xff);
+  __m128i y = _mm_setzero_si128();
   for (int b = 0; b < 4; ++b) {
-    const __m256i part = _mm256_and_si256(_mm256_srli_epi32(index, 8 * b), byte);
-    y = _mm256_xor_si256(y, _mm256_i32gather_epi32(reinterpret_cast<const int*>(t[size_t(b)].data()), part, 4));
+    const __m128i part = _mm_and_si128(_mm_srli_epi32(index, 8 * b), byte);
+    y = _mm_xor_si128(y, _mm_i32gather_epi32(reinterpret_cast<const int*>(t[size_t(b)].data()), part, 4));
   }
   return y;
+}
+
+__attribute__((target("avx2"))) __m256i secondDimensionReversed8(__m256i index) {
+  return _mm256_setr_m128i(secondDimensionReversed4(_mm256_castsi256_si128(index)),
+                           secondDimensionReversed4(_mm256_extracti128_si256(index, 1)));
 }
 
 // unitFloatOfReversed: the top 24 bits of the reversal, exactly, as a float in [0, 1).
@@ -48,27 +56,69 @@ __attribute__((target("avx2"))) __m256 unitFloatOfReversed8(__m256i bits) {
                        _mm256_set1_ps(1.0f / 16777216.0f));
 }
 
-__attribute__((target("avx2"))) void points8(const OwenSobolPixel& pixel, std::uint32_t pair, std::uint32_t first,
-                                             int count, Eigen::Vector2f* points) {
-  const std::uint32_t seed = pixel.pairSeed(pair);
-  const __m256i index = _mm256_add_epi32(_mm256_set1_epi32(int(first)), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
-  const __m256i shuffled = reverseBits8(laineKarras8(reverseBits8(index), seed));
-  const __m256 x = unitFloatOfReversed8(laineKarras8(shuffled, seed + Sampler::kXSeedOffset));
-  const __m256 y = unitFloatOfReversed8(laineKarras8(secondDimensionReversed8(shuffled), seed + Sampler::kYSeedOffset));
-  alignas(32) float xs[8], ys[8];
-  _mm256_store_ps(xs, x);
-  _mm256_store_ps(ys, y);
-  for (int k = 0; k < count; ++k) points[k] = {xs[k], ys[k]};
+// One pair of eight samples whose reversed indices are given. The two pairs of a camera batch
+// are independent chains that the core overlaps once both are in flight in one function.
+__attribute__((target("avx2"))) void pairLanes(__m256i reversed_index, std::uint32_t seed, SobolPairLanes& lanes) {
+  const __m256i shuffled = reverseBits8(laineKarras8(reversed_index, broadcast8(seed)));
+  _mm256_store_ps(lanes.x, unitFloatOfReversed8(laineKarras8(shuffled, broadcast8(seed + Sampler::kXSeedOffset))));
+  _mm256_store_ps(lanes.y, unitFloatOfReversed8(laineKarras8(secondDimensionReversed8(shuffled),
+                                                             broadcast8(seed + Sampler::kYSeedOffset))));
+}
+
+__attribute__((target("avx2"))) void lanes8(const OwenSobolPixel& pixel, std::uint32_t first_pair, int pair_count,
+                                            std::uint32_t first, SobolPairLanes* lanes) {
+  // The index's reversal is shared by every pair.
+  const __m256i reversed_index = reverseBits8(_mm256_add_epi32(broadcast8(first), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)));
+  for (int p = 0; p < pair_count; ++p) pairLanes(reversed_index, pixel.pairSeed(first_pair + std::uint32_t(p)), lanes[p]);
+}
+
+// Up to four pairs of one sample: the shuffles in lanes 0-3, then the x scrambles in lanes 0-3
+// and the y scrambles in lanes 4-7 of one register.
+__attribute__((target("avx2"))) void samplePairs8(const OwenSobolPixel& pixel, std::uint32_t reversed_index,
+                                                  std::uint32_t first_pair, int count, Eigen::Vector2f* points) {
+  alignas(16) std::uint32_t seeds[4];
+  for (int p = 0; p < 4; ++p) seeds[p] = pixel.pairSeed(first_pair + std::uint32_t(p < count ? p : 0));
+  const __m128i seed4 = _mm_load_si128(reinterpret_cast<const __m128i*>(seeds));
+  const __m256i seed8 = _mm256_setr_m128i(seed4, seed4);
+  const __m256i shuffled = reverseBits8(laineKarras8(broadcast8(reversed_index), seed8));
+  const __m256i scramble_input =
+      _mm256_setr_m128i(_mm256_castsi256_si128(shuffled), secondDimensionReversed4(_mm256_castsi256_si128(shuffled)));
+  const __m256i offsets = _mm256_setr_epi32(int(Sampler::kXSeedOffset), int(Sampler::kXSeedOffset),
+                                            int(Sampler::kXSeedOffset), int(Sampler::kXSeedOffset),
+                                            int(Sampler::kYSeedOffset), int(Sampler::kYSeedOffset),
+                                            int(Sampler::kYSeedOffset), int(Sampler::kYSeedOffset));
+  alignas(32) float values[8];
+  _mm256_store_ps(values, unitFloatOfReversed8(laineKarras8(scramble_input, _mm256_add_epi32(seed8, offsets))));
+  for (int p = 0; p < count; ++p) points[p] = {values[p], values[4 + p]};
+}
+
+bool hasAvx2() {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  return avx2;
 }
 
 }  // namespace
 
-void owenSobolPoints(const OwenSobolPixel& pixel, std::uint32_t pair, std::uint32_t first, int count,
-                     Eigen::Vector2f* points) {
-  assert(count >= 0 && count <= 8);
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2) return points8(pixel, pair, first, count, points);
-  for (int k = 0; k < count; ++k) points[k] = Sampler(pixel, first + std::uint32_t(k)).point(pair);
+void owenSobolLanes(const OwenSobolPixel& pixel, std::uint32_t first_pair, int pair_count, std::uint32_t first,
+                    SobolPairLanes* lanes) {
+  assert(pair_count >= 1 && pair_count <= 2);
+  if (hasAvx2()) return lanes8(pixel, first_pair, pair_count, first, lanes);
+  for (int p = 0; p < pair_count; ++p)
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector2f point = Sampler(pixel, first + std::uint32_t(k)).point(first_pair + std::uint32_t(p));
+      lanes[p].x[k] = point.x();
+      lanes[p].y[k] = point.y();
+    }
+}
+
+void owenSobolNextPairs(OwenSobolSampler& sampler, int count, Eigen::Vector2f* points) {
+  assert(count >= 0 && count <= 4);
+  if (hasAvx2()) {
+    samplePairs8(*sampler.pixel_, sampler.reversed_index_, sampler.pair_, count, points);
+    sampler.pair_ += std::uint32_t(count);
+    return;
+  }
+  for (int p = 0; p < count; ++p) points[p] = sampler.next2D();
 }
 
 }  // namespace orator::render

@@ -183,6 +183,9 @@ class OwenSobolSampler {
     return float(std::int32_t(top24)) * (1.0f / 16777216.0f);
   }
 
+  // Draws several pairs in SIMD lanes from this sampler's state (owen_sobol_batch.h).
+  friend void owenSobolNextPairs(OwenSobolSampler& sampler, int count, Eigen::Vector2f* points);
+
   const OwenSobolPixel* pixel_ = nullptr;
   std::uint32_t index_ = 0;
   std::uint32_t reversed_index_ = 0;

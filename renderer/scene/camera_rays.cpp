@@ -54,24 +54,22 @@ CameraRays::CameraRays(const Camera& camera, int width, int height)
 
 Ray CameraRays::generate(float x, float y, const Vec2& lens, float time) const {
   const float xs[4] = {x, x, x, x}, ys[4] = {y, y, y, y}, times[4] = {time, time, time, time};
-  const Vec2 lenses[4] = {lens, lens, lens, lens};
-  Ray ray;
-  generate(xs, ys, lenses, times, 1, &ray);
-  return ray;
+  const float lens_x[4] = {lens.x(), lens.x(), lens.x(), lens.x()}, lens_y[4] = {lens.y(), lens.y(), lens.y(), lens.y()};
+  Ray rays[4];
+  generate(xs, ys, lens_x, lens_y, times, 1, rays);
+  return rays[0];
 }
 
-void CameraRays::generate(const float* x, const float* y, const Vec2* lens, const float* time, int count,
-                          Ray* rays) const {
+void CameraRays::generate(const float* x, const float* y, const float* lens_x, const float* lens_y, const float* time,
+                          int count, Ray* rays) const {
   for (int first = 0; first < count; first += 4) {
     __m128 a = _mm_loadu_ps(x + first) * x_scale_ + x_offset_;
     __m128 b = _mm_loadu_ps(y + first) * y_scale_ + y_offset_;
     __m128 origin[3] = {broadcast(origin_.x()), broadcast(origin_.y()), broadcast(origin_.z())};
     if (aperture_radius_cm_ > 0) {
       // Thin lens: every ray through the lens meets the pinhole ray on the plane of focus.
-      const __m128 lens_01 = _mm_loadu_ps(&lens[first].x()), lens_23 = _mm_loadu_ps(&lens[first + 2].x());
       __m128 disk_x, disk_y;
-      concentricSampleDisk4(_mm_shuffle_ps(lens_01, lens_23, _MM_SHUFFLE(2, 0, 2, 0)),
-                            _mm_shuffle_ps(lens_01, lens_23, _MM_SHUFFLE(3, 1, 3, 1)), disk_x, disk_y);
+      concentricSampleDisk4(_mm_loadu_ps(lens_x + first), _mm_loadu_ps(lens_y + first), disk_x, disk_y);
       disk_x = aperture_radius_cm_ * disk_x;
       disk_y = aperture_radius_cm_ * disk_y;
       for (int k = 0; k < 3; ++k) origin[k] = origin[k] + (disk_x * right_[k] + disk_y * up_[k]);
@@ -88,7 +86,7 @@ void CameraRays::generate(const float* x, const float* y, const Vec2* lens, cons
     _MM_TRANSPOSE4_PS(direction[0], direction[1], direction[2], times);
     const __m128 origins[4] = {origin[0], origin[1], origin[2], zero};
     const __m128 directions[4] = {direction[0], direction[1], direction[2], times};
-    for (int k = 0; k < 4 && first + k < count; ++k) {
+    for (int k = 0; k < 4; ++k) {
       _mm_store_ps(&rays[first + k].origin.x(), origins[k]);
       _mm_store_ps(&rays[first + k].direction.x(), directions[k]);
     }

@@ -28,8 +28,10 @@ class CameraRays {
   Ray generate(float x, float y, const Vec2& lens = Vec2(0.5f, 0.5f), float time = 0.0f) const;
   // `count` rays at once, the same as generate() gives one by one: four at a time in SSE lanes
   // (the lens map's division and the normalisation's square root and division are as cheap
-  // for four as for one). Each array holds `count` entries rounded up to a multiple of four.
-  void generate(const float* x, const float* y, const Vec2* lens, const float* time, int count, Ray* rays) const;
+  // for four as for one). Lens sample k is (lens_x[k], lens_y[k]). Every array, `rays` too,
+  // holds `count` entries rounded up to a multiple of four: the last group is made whole.
+  void generate(const float* x, const float* y, const float* lens_x, const float* lens_y, const float* time, int count,
+                Ray* rays) const;
 
   // Distance along the viewing axis, as compositing packages expect in a Z channel.
   float viewDepth(const Vec3& point) const { return (point - origin_).dot(forward_); }

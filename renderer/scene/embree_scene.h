@@ -88,7 +88,8 @@ class EmbreeScene {
   bool intersect(const Ray& ray, float t_far, SurfaceHit& hit) const;
   bool occluded(const Vec3& origin, const Vec3& direction, float t_far, float time) const;
   // Up to eight rays at once, through Embree's 8-wide packet kernel: for one pixel's camera
-  // rays, which nearly coincide, one traversal serves them all. found[k] says whether ray k hit
+  // rays, which nearly coincide, one traversal serves them all. `rays` holds `count` rounded up
+  // to a multiple of four (as CameraRays::generate fills it). found[k] says whether ray k hit
   // something, and hits[k] is set where it did. Each ray is recorded as a single query.
   void intersect8(const Ray* rays, int count, float t_far, SurfaceHit* hits, bool* found) const;
 

@@ -1,6 +1,7 @@
 orator_add_test_executable(renderer_tests
   SOURCES
     film/exr_writer_test.cpp
+    film/pixel_filter_test.cpp
     color/display_preview_test.cpp
     sampling/owen_sobol_sampler_test.cpp
     sampling/owen_sobol_batch_test.cpp
@@ -11,6 +12,7 @@ orator_add_test_executable(renderer_tests
     scene/subdivision_refiner_test.cpp
     scene/frame_scene_test.cpp
     scene/camera_rays_test.cpp
+    scene/embree_scene_test.cpp
     integrator/path_tracer_test.cpp
   LIBRARIES orator_renderer OpenImageIO::OpenImageIO)
 target_include_directories(renderer_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})

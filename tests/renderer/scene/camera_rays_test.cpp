@@ -47,7 +47,7 @@ TEST_CASE("camera rays: a thin lens starts rays on its aperture and focuses them
   const Ray through_centre = rays.generate(100, 250);
   const Vec3 focus = through_centre.origin + through_centre.direction * (90.0f / through_centre.direction.dot(forward));
   float widest = 0;
-  for (const Vec2 lens : {Vec2(0.0f, 0.0f), Vec2(0.99f, 0.5f), Vec2(0.1f, 0.9f), Vec2(0.7f, 0.2f)}) {
+  for (const Vec2& lens : {Vec2(0.0f, 0.0f), Vec2(0.99f, 0.5f), Vec2(0.1f, 0.9f), Vec2(0.7f, 0.2f)}) {
     INFO("lens " << lens.transpose());
     const Ray ray = rays.generate(100, 250, lens, 0.25f);
     const Vec3 offset = ray.origin - camera.position;
@@ -65,19 +65,19 @@ TEST_CASE("camera rays: rays made in a batch are those made one by one, bit for 
   Camera camera = portrait();
   camera.f_stop = 4;
   const CameraRays rays(camera, 320, 180);
-  float x[8], y[8], time[8];
-  Vec2 lens[8];
+  float x[8], y[8], time[8], lens_x[8], lens_y[8];
   for (int k = 0; k < 8; ++k) {
     x[k] = 10.3f + 37.1f * float(k);
     y[k] = 170.9f - 21.7f * float(k);
     time[k] = 0.125f * float(k);
-    lens[k] = Vec2(0.07f + 0.11f * float(k), 0.93f - 0.1f * float(k));
+    lens_x[k] = 0.07f + 0.11f * float(k);
+    lens_y[k] = 0.93f - 0.1f * float(k);
   }
   for (int count : {3, 8}) {
     Ray batch[8];
-    rays.generate(x, y, lens, time, count, batch);
+    rays.generate(x, y, lens_x, lens_y, time, count, batch);
     for (int k = 0; k < count; ++k) {
-      const Ray one = rays.generate(x[k], y[k], lens[k], time[k]);
+      const Ray one = rays.generate(x[k], y[k], Vec2(lens_x[k], lens_y[k]), time[k]);
       INFO("ray " << k << " of " << count);
       CHECK(batch[k].origin == one.origin);
       CHECK(batch[k].direction == one.direction);
