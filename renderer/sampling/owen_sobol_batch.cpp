@@ -68,8 +68,10 @@ __attribute__((target("avx2"))) void pairLanes(__m256i reversed_index, std::uint
 __attribute__((target("avx2"))) void lanes8(const OwenSobolPixel& pixel, std::uint32_t first_pair, int pair_count,
                                             std::uint32_t first, SobolPairLanes* lanes) {
   // The index's reversal is shared by every pair.
-  const __m256i reversed_index = reverseBits8(_mm256_add_epi32(broadcast8(first), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)));
-  for (int p = 0; p < pair_count; ++p) pairLanes(reversed_index, pixel.pairSeed(first_pair + std::uint32_t(p)), lanes[p]);
+  const __m256i reversed_index =
+      reverseBits8(_mm256_add_epi32(broadcast8(first), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)));
+  for (int p = 0; p < pair_count; ++p)
+    pairLanes(reversed_index, pixel.pairSeed(first_pair + std::uint32_t(p)), lanes[p]);
 }
 
 // Up to four pairs of one sample: the shuffles in lanes 0-3, then the x scrambles in lanes 0-3
@@ -83,10 +85,9 @@ __attribute__((target("avx2"))) void samplePairs8(const OwenSobolPixel& pixel, s
   const __m256i shuffled = reverseBits8(laineKarras8(broadcast8(reversed_index), seed8));
   const __m256i scramble_input =
       _mm256_setr_m128i(_mm256_castsi256_si128(shuffled), secondDimensionReversed4(_mm256_castsi256_si128(shuffled)));
-  const __m256i offsets = _mm256_setr_epi32(int(Sampler::kXSeedOffset), int(Sampler::kXSeedOffset),
-                                            int(Sampler::kXSeedOffset), int(Sampler::kXSeedOffset),
-                                            int(Sampler::kYSeedOffset), int(Sampler::kYSeedOffset),
-                                            int(Sampler::kYSeedOffset), int(Sampler::kYSeedOffset));
+  const __m256i offsets = _mm256_setr_epi32(
+      int(Sampler::kXSeedOffset), int(Sampler::kXSeedOffset), int(Sampler::kXSeedOffset), int(Sampler::kXSeedOffset),
+      int(Sampler::kYSeedOffset), int(Sampler::kYSeedOffset), int(Sampler::kYSeedOffset), int(Sampler::kYSeedOffset));
   alignas(32) float values[8];
   _mm256_store_ps(values, unitFloatOfReversed8(laineKarras8(scramble_input, _mm256_add_epi32(seed8, offsets))));
   for (int p = 0; p < count; ++p) points[p] = {values[p], values[4 + p]};
