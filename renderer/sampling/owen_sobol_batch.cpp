@@ -34,20 +34,13 @@ __attribute__((target("avx2"))) __m256i laineKarras8(__m256i x, __m256i seed) {
 
 __attribute__((target("avx2"))) __m256i broadcast8(std::uint32_t x) { return _mm256_set1_epi32(int(x)); }
 
-__attribute__((target("avx2"))) __m128i secondDimensionReversed4(__m128i index) {
-  const auto& t = sobol_tables::kTables.second_dimension_reversed;
-  const __m128i byte = _mm_set1_epi32(0xff);
-  __m128i y = _mm_setzero_si128();
-  for (int b = 0; b < 4; ++b) {
-    const __m128i part = _mm_and_si128(_mm_srli_epi32(index, 8 * b), byte);
-    y = _mm_xor_si128(y, _mm_i32gather_epi32(reinterpret_cast<const int*>(t[size_t(b)].data()), part, 4));
-  }
-  return y;
-}
-
+// sobolSecondDimensionReversed, lane by lane.
 __attribute__((target("avx2"))) __m256i secondDimensionReversed8(__m256i index) {
-  return _mm256_setr_m128i(secondDimensionReversed4(_mm256_castsi256_si128(index)),
-                           secondDimensionReversed4(_mm256_extracti128_si256(index, 1)));
+  index = _mm256_xor_si256(index, _mm256_and_si256(_mm256_srli_epi32(index, 1), broadcast8(0x55555555U)));
+  index = _mm256_xor_si256(index, _mm256_and_si256(_mm256_srli_epi32(index, 2), broadcast8(0x33333333U)));
+  index = _mm256_xor_si256(index, _mm256_and_si256(_mm256_srli_epi32(index, 4), broadcast8(0x0f0f0f0fU)));
+  index = _mm256_xor_si256(index, _mm256_and_si256(_mm256_srli_epi32(index, 8), broadcast8(0x00ff00ffU)));
+  return _mm256_xor_si256(index, _mm256_and_si256(_mm256_srli_epi32(index, 16), broadcast8(0x0000ffffU)));
 }
 
 // unitFloatOfReversed: the top 24 bits of the reversal, exactly, as a float in [0, 1).
@@ -78,13 +71,16 @@ __attribute__((target("avx2"))) void lanes8(const OwenSobolPixel& pixel, std::ui
 // and the y scrambles in lanes 4-7 of one register.
 __attribute__((target("avx2"))) void samplePairs8(const OwenSobolPixel& pixel, std::uint32_t reversed_index,
                                                   std::uint32_t first_pair, int count, Eigen::Vector2f* points) {
-  alignas(16) std::uint32_t seeds[4];
-  for (int p = 0; p < 4; ++p) seeds[p] = pixel.pairSeed(first_pair + std::uint32_t(p < count ? p : 0));
-  const __m128i seed4 = _mm_load_si128(reinterpret_cast<const __m128i*>(seeds));
+  // Lanes past `count` are computed and not used. The seeds go straight into the register: a
+  // vector load of scalars just stored would wait for the stores (no store forwarding).
+  const __m128i seed4 =
+      first_pair + 4 <= OwenSobolPixel::kPrecomputedPairs
+          ? _mm_loadu_si128(reinterpret_cast<const __m128i*>(pixel.precomputedPairSeeds() + first_pair))
+          : _mm_setr_epi32(int(pixel.pairSeed(first_pair)), int(pixel.pairSeed(first_pair + 1)),
+                           int(pixel.pairSeed(first_pair + 2)), int(pixel.pairSeed(first_pair + 3)));
   const __m256i seed8 = _mm256_setr_m128i(seed4, seed4);
   const __m256i shuffled = reverseBits8(laineKarras8(broadcast8(reversed_index), seed8));
-  const __m256i scramble_input =
-      _mm256_setr_m128i(_mm256_castsi256_si128(shuffled), secondDimensionReversed4(_mm256_castsi256_si128(shuffled)));
+  const __m256i scramble_input = _mm256_blend_epi32(shuffled, secondDimensionReversed8(shuffled), 0xf0);
   const __m256i offsets = _mm256_setr_epi32(
       int(Sampler::kXSeedOffset), int(Sampler::kXSeedOffset), int(Sampler::kXSeedOffset), int(Sampler::kXSeedOffset),
       int(Sampler::kYSeedOffset), int(Sampler::kYSeedOffset), int(Sampler::kYSeedOffset), int(Sampler::kYSeedOffset));

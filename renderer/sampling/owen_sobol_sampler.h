@@ -21,17 +21,12 @@ namespace orator::render {
 
 namespace sobol_tables {
 
-// Look-up tables, so that bit reversal and the second Sobol dimension cost a few look-ups
-// instead of a loop over 32 bits (the shuffled index has all 32 bits set at random): 12 bits
-// at a time for reversal (8 KiB; every sample point reverses three times), a byte at a time for
-// the second dimension.
+// Look-up tables, so that bit reversal costs a few look-ups instead of a loop over 32 bits (the
+// shuffled index has all 32 bits set at random): 12 bits at a time (8 KiB; every sample point
+// reverses three times).
 struct Tables {
   std::array<std::uint8_t, 256> reversed_byte{};
   std::array<std::uint16_t, 4096> reversed_12_bits{};
-  std::array<std::array<std::uint32_t, 256>, 4> second_dimension{};  // per byte position of the index
-  // The same, with each entry bit-reversed: XOR commutes with reversal, so this gives
-  // reverseBits(sobolSecondDimension(i)) without the reversal.
-  std::array<std::array<std::uint32_t, 256>, 4> second_dimension_reversed{};
   constexpr Tables() {
     for (unsigned b = 0; b < 256; ++b) {
       unsigned r = 0;
@@ -43,20 +38,6 @@ struct Tables {
       for (int i = 0; i < 12; ++i) r |= ((b >> i) & 1U) << (11 - i);
       reversed_12_bits[b] = std::uint16_t(r);
     }
-    // The generator matrix's columns: v_0 = 2^31, v_{i+1} = v_i ^ (v_i >> 1).
-    std::array<std::uint32_t, 32> column{};
-    column[0] = 1U << 31;
-    for (int i = 1; i < 32; ++i) column[i] = column[i - 1] ^ (column[i - 1] >> 1);
-    for (int position = 0; position < 4; ++position)
-      for (unsigned byte = 0; byte < 256; ++byte) {
-        std::uint32_t x = 0;
-        for (int bit = 0; bit < 8; ++bit)
-          if (byte & (1U << bit)) x ^= column[position * 8 + bit];
-        second_dimension[position][byte] = x;
-        std::uint32_t reversed = 0;
-        for (int bit = 0; bit < 32; ++bit) reversed |= ((x >> bit) & 1U) << (31 - bit);
-        second_dimension_reversed[position][byte] = reversed;
-      }
   }
 };
 
@@ -71,16 +52,24 @@ inline std::uint32_t reverseBits(std::uint32_t x) {
          std::uint32_t(sobol_tables::kTables.reversed_byte[x >> 24]);
 }
 
-// The second Sobol dimension (the first is the bit-reversed index).
-inline std::uint32_t sobolSecondDimension(std::uint32_t index) {
-  const auto& t = sobol_tables::kTables.second_dimension;
-  return t[0][index & 0xffU] ^ t[1][(index >> 8) & 0xffU] ^ t[2][(index >> 16) & 0xffU] ^ t[3][index >> 24];
+// The second Sobol dimension, bit-reversed: reverseBits(sobolSecondDimension(index)), which is
+// what the scramble needs. The generator matrix's column b (v_0 = 2^31, v_{b+1} = v_b ^ (v_b >> 1))
+// has bit 31 - k set where the binomial C(b, k) is odd, that is (Lucas) where k's bits are a
+// subset of b's. So bit k of the reversed value is the XOR of the index's bits b ⊇ k: a superset
+// transform over the five bits of the position, one shift-and-XOR per position bit. No table,
+// and the same few operations work in SIMD lanes (owen_sobol_batch.cpp).
+inline std::uint32_t sobolSecondDimensionReversed(std::uint32_t index) {
+  index ^= (index >> 1) & 0x55555555U;
+  index ^= (index >> 2) & 0x33333333U;
+  index ^= (index >> 4) & 0x0f0f0f0fU;
+  index ^= (index >> 8) & 0x00ff00ffU;
+  index ^= (index >> 16) & 0x0000ffffU;
+  return index;
 }
 
-// reverseBits(sobolSecondDimension(index)), by the reversed tables.
-inline std::uint32_t sobolSecondDimensionReversed(std::uint32_t index) {
-  const auto& t = sobol_tables::kTables.second_dimension_reversed;
-  return t[0][index & 0xffU] ^ t[1][(index >> 8) & 0xffU] ^ t[2][(index >> 16) & 0xffU] ^ t[3][index >> 24];
+// The second Sobol dimension (the first is the bit-reversed index).
+inline std::uint32_t sobolSecondDimension(std::uint32_t index) {
+  return reverseBits(sobolSecondDimensionReversed(index));
 }
 
 // Burley 2020, listing 2: a hash that permutes bit-reversed integers the way Owen scrambling
@@ -116,6 +105,8 @@ class OwenSobolPixel {
   std::uint32_t pairSeed(std::uint32_t pair) const {
     return pair < kPrecomputedPairs ? pair_seeds_[pair] : pairSeedOf(key_, pair);
   }
+  // The precomputed seeds in pair order, for SIMD loads of several.
+  const std::uint32_t* precomputedPairSeeds() const { return pair_seeds_.data(); }
 
  private:
   static std::uint32_t pairSeedOf(std::uint32_t pixel_key, std::uint32_t pair) {
@@ -156,7 +147,7 @@ class OwenSobolSampler {
   // The pair `pair` of this sample, without advancing: for callers that number dimensions.
   // Algebraically Burley's shuffled, scrambled (0,2) point; the bit reversals that cancel are
   // left out: nestedUniformScramble(reverseBits(s)) is reverseBits(LK(s)), and the scramble of
-  // the second dimension starts from its reversed table.
+  // the second dimension starts from its reversed form.
   Eigen::Vector2f point(std::uint32_t pair) const {
     const std::uint32_t seed = pixel_->pairSeed(pair);
     const std::uint32_t shuffled = shuffledIndex(seed);

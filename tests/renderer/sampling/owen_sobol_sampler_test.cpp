@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <set>
+#include <vector>
 
 using namespace orator::render;
 
@@ -49,15 +50,18 @@ TEST_CASE("Owen-scrambled Sobol: different dimension pairs are decorrelated", "[
   CHECK(sum / n == Approx(0.25).margin(0.01));
 }
 
-TEST_CASE("Owen-scrambled Sobol: table-driven bit operations match their definitions", "[sampling]") {
-  for (std::uint32_t x : {0u, 1u, 0x80000000u, 0x12345678u, 0xdeadbeefu, 0xffffffffu}) {
+TEST_CASE("Owen-scrambled Sobol: the fast bit operations match their definitions", "[sampling]") {
+  std::vector<std::uint32_t> values = {0u, 1u, 0x80000000u, 0x12345678u, 0xdeadbeefu, 0xffffffffu};
+  for (int bit = 0; bit < 32; ++bit) values.push_back(1u << bit);
+  for (std::uint32_t i = 0; i < 20000; ++i) values.push_back(hash32(i));
+  for (std::uint32_t x : values) {
     std::uint32_t reversed = 0, sobol = 0;
     for (int i = 0; i < 32; ++i) reversed |= ((x >> i) & 1u) << (31 - i);
     std::uint32_t index = x;
     for (std::uint32_t v = 1u << 31; index; index >>= 1, v ^= v >> 1)
       if (index & 1u) sobol ^= v;
-    CHECK(reverseBits(x) == reversed);
-    CHECK(sobolSecondDimension(x) == sobol);
+    REQUIRE(reverseBits(x) == reversed);
+    REQUIRE(sobolSecondDimension(x) == sobol);
   }
 }
 
