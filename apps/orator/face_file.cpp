@@ -1,8 +1,8 @@
 #include "face_file.h"
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-#include <charconv>
 #include <cmath>
 #include <ostream>
 
@@ -12,12 +12,10 @@
 namespace orator::app {
 namespace {
 
-// The shortest text that reads back as the same number.
+// The shortest text that reads back as the same number: fmt's default float format (Dragonbox).
 template <class Number>
 std::string exact(Number value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
+  return fmt::to_string(value);
 }
 
 std::string numberList(const Eigen::VectorXd& values) {

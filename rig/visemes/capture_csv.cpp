@@ -1,5 +1,7 @@
 #include "visemes/capture_csv.h"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
 
@@ -21,13 +23,6 @@ std::vector<std::string> splitCsvLine(std::string_view line) {
 namespace {
 
 template <class T>
-std::string shortest(T value) {
-  char buffer[32];
-  const std::to_chars_result result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
-
-template <class T>
 bool parse(const std::string& text, T& value) {
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   return error == std::errc() && end == text.data() + text.size() && !text.empty();
@@ -35,8 +30,9 @@ bool parse(const std::string& text, T& value) {
 
 }  // namespace
 
-std::string formatNumber(float value) { return shortest(value); }
-std::string formatNumber(double value) { return shortest(value); }
+// fmt's default float format is the shortest text that reads back exactly (Dragonbox).
+std::string formatNumber(float value) { return fmt::to_string(value); }
+std::string formatNumber(double value) { return fmt::to_string(value); }
 
 CsvReader::CsvReader(std::filesystem::path path) : path_(std::move(path)), in_(path_) {
   if (!in_) throw CaptureFileError(path_.string() + ": cannot open");
