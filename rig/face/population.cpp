@@ -6,6 +6,7 @@
 #include "face/population.h"
 
 #include "face/face_shaping.h"
+#include "random/keyed_random.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,17 +18,14 @@ namespace {
 
 constexpr float kMinAge = 18.f, kMaxAge = 80.f;
 
-// SplitMix64 with Box–Muller: the same numbers on every platform and standard library.
+// The seed's plain SplitMix64 sequence, with the draws the population needs.
 class Random {
  public:
-  explicit Random(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return double(next() >> 11) * 0x1.0p-53; }
+  explicit Random(std::uint64_t seed) : random_(seed, {}) {}
+  std::uint64_t next() { return random_.next(); }
+  double uniform() { return random_.uniform(); }
+  // Box-Muller as in KeyedRandom::gaussian, but with σ multiplied first: the rounding the
+  // population has always had, so that its faces (and the rig models built on them) stay the same.
   float gaussian(float sigma) {
     const double u = 1 - uniform(), v = uniform();
     return float(sigma * std::sqrt(-2 * std::log(u)) * std::cos(6.283185307179586 * v));
@@ -40,7 +38,7 @@ class Random {
   }
 
  private:
-  std::uint64_t state_;
+  KeyedRandom random_;
 };
 
 // Latin-hypercube strata: every decile of age and build is populated.

@@ -20,7 +20,7 @@
 
 #include "speech/viseme_timeline.h"
 #include "visemes/articulation_parameters.h"
-#include "visemes/keyed_random.h"
+#include "random/keyed_random.h"
 
 #include <vector>
 

@@ -1,5 +1,6 @@
 #include "visemes/fast_ica.h"
 
+#include "random/keyed_random.h"
 #include "visemes/sample_moments.h"
 
 #include <Eigen/Eigenvalues>
@@ -12,23 +13,6 @@ namespace orator::rig {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// SplitMix64 (Steele, Lea & Flood 2014): the same sequence on every platform.
-class SplitMix64 {
- public:
-  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-  // Uniform in [−1, 1), from the top 53 bits; exact in double arithmetic.
-  double symmetricUniform() { return double(next() >> 11) * 0x1.0p-52 - 1.0; }
-
- private:
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  std::uint64_t state_;
-};
 
 class Contrast {
  public:
@@ -78,7 +62,7 @@ class Contrast {
   double a_;
 };
 
-Eigen::VectorXd randomDirection(SplitMix64& random, Eigen::Index k) {
+Eigen::VectorXd randomDirection(KeyedRandom& random, Eigen::Index k) {
   Eigen::VectorXd w(k);
   for (Eigen::Index i = 0; i < k; ++i) w(i) = random.symmetricUniform();
   return w;
@@ -96,7 +80,7 @@ void deflation(const Eigen::MatrixXd& z, const FastIcaOptions& options, const Co
                std::vector<IndependentComponentReport>& reports) {
   const Eigen::Index k = z.rows();
   const double n = double(z.cols());
-  SplitMix64 random(options.seed);
+  KeyedRandom random(options.seed, {});  // the seed's plain SplitMix64 sequence
   Eigen::ArrayXXd g, gPrime;
   for (Eigen::Index p = 0; p < k; ++p) {
     const auto found = w.topRows(p);
@@ -126,7 +110,7 @@ void symmetric(const Eigen::MatrixXd& z, const FastIcaOptions& options, const Co
                std::vector<IndependentComponentReport>& reports) {
   const Eigen::Index k = z.rows();
   const double n = double(z.cols());
-  SplitMix64 random(options.seed);
+  KeyedRandom random(options.seed, {});  // the seed's plain SplitMix64 sequence
   for (Eigen::Index p = 0; p < k; ++p) w.row(p) = randomDirection(random, k).transpose();
   w = symmetricDecorrelation(w);
   Eigen::ArrayXXd g, gPrime;

@@ -10,16 +10,18 @@
 #include <cstdint>
 #include <vector>
 
+#include "random/keyed_random.h"
+
 namespace orator::rig::test {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// SplitMix64 with Box–Muller.
+// The seed's SplitMix64 sequence (KeyedRandom), with the distributions the tests draw.
 class TestRandom {
  public:
-  explicit TestRandom(std::uint64_t seed) : state_(seed) {}
-  double uniform() { return double(next() >> 11) * 0x1.0p-53; }  // [0, 1)
-  double symmetric() { return 2 * uniform() - 1; }               // [−1, 1)
+  explicit TestRandom(std::uint64_t seed) : random_(seed, {}) {}
+  double uniform() { return random_.uniform(); }             // [0, 1)
+  double symmetric() { return random_.symmetricUniform(); }  // [−1, 1)
   double gaussian() { return std::sqrt(-2 * std::log(1 - uniform())) * std::cos(2 * kPi * uniform()); }
   double laplacian() { return (uniform() < 0.5 ? -1 : 1) * -std::log(1 - uniform()) / std::sqrt(2.0); }
   double exponential() { return -std::log(1 - uniform()) - 1; }  // zero mean, unit variance, skewness 2
@@ -37,13 +39,7 @@ class TestRandom {
   }
 
  private:
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  std::uint64_t state_;
+  KeyedRandom random_;
 };
 
 // Sub-Gaussian: uniform, sine, sawtooth, bimodal. Super-Gaussian: Laplacian, exponential (also
