@@ -63,7 +63,6 @@ struct TileContext {
 // adaptive sampling may stop, so every ray made is traced.
 constexpr int kCameraBatch = 8;
 static_assert(kCameraBatch == 8, "EmbreeScene::intersect8, SobolPairLanes and sampleOffsets8 are eight wide");
-static_assert(kCameraBatch % 4 == 0, "CameraRays::generate reads groups of four");
 
 // Where the batch starting at sample `first` ends: after kCameraBatch samples, at the last
 // sample, or where adaptive sampling next checks (after min_samples, then every kAdaptiveBatch).

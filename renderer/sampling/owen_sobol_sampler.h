@@ -126,8 +126,6 @@ class OwenSobolSampler {
   // which costs two more hashes a point).
   static constexpr std::uint32_t kXSeedOffset = 0x9e3779b9U, kYSeedOffset = 0x7f4a7c15U;
 
-  // A placeholder to assign a sampler to (arrays of them); it must not draw.
-  OwenSobolSampler() = default;
   OwenSobolSampler(const OwenSobolPixel& pixel, std::uint32_t sample_index)
       : pixel_(&pixel), index_(sample_index), reversed_index_(reverseBits(sample_index)) {}
   OwenSobolSampler(const OwenSobolPixel&& pixel, std::uint32_t sample_index) = delete;

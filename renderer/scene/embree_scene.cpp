@@ -146,12 +146,13 @@ void EmbreeScene::intersect8(const Ray* rays, int count, float t_far, SurfaceHit
   alignas(32) int valid[8];
   alignas(32) RTCRayHit8 rh;
   if (ray_log_)
-    for (int k = 0; k < count; ++k) ray_log_->push_back({rays[k].origin, rays[k].direction, t_far, rays[k].time, false});
+    for (int k = 0; k < count; ++k)
+      ray_log_->push_back({rays[k].origin, rays[k].direction, t_far, rays[k].time, false});
   // Four rays at a time from the rays' two 16-byte groups to Embree's lanes, by transposition.
   for (int base = 0; base < 8; base += 4) {
+    const bool present = base < count;  // the caller's array holds whole groups of four
     __m128 origin[4], direction[4];
     for (int k = 0; k < 4; ++k) {
-      const bool present = base < count;  // the caller's array holds whole groups of four
       origin[k] = present ? _mm_load_ps(&rays[base + k].origin.x()) : _mm_setzero_ps();
       direction[k] = present ? _mm_load_ps(&rays[base + k].direction.x()) : _mm_setzero_ps();
     }
@@ -182,15 +183,9 @@ void EmbreeScene::intersect8(const Ray* rays, int count, float t_far, SurfaceHit
   rtcIntersect8(valid, scene_, &context, &rh);
   for (int k = 0; k < count; ++k) {
     found[k] = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
-    if (!found[k]) continue;
-    SurfaceHit& hit = hits[k];
-    hit.t = rh.ray.tfar[k];
-    hit.geometric_normal = unitVector(Vec3(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]));
-    // On an instance, the top-level id is the instance's; the normal is in the part's space.
-    hit.geometry = rh.hit.instID[0][k] != RTC_INVALID_GEOMETRY_ID ? rh.hit.instID[0][k] : rh.hit.geomID[k];
-    hit.primitive = rh.hit.primID[k];
-    hit.u = rh.hit.u[k];
-    hit.v = rh.hit.v[k];
+    if (found[k])
+      hits[k] = surfaceHit(rh.ray.tfar[k], Vec3(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]), rh.hit.geomID[k],
+                           rh.hit.instID[0][k], rh.hit.primID[k], rh.hit.u[k], rh.hit.v[k]);
   }
 }
 

@@ -111,6 +111,20 @@ class EmbreeScene {
   mutable std::vector<RecordedRay>* ray_log_ = nullptr;
 };
 
+// A hit from Embree's fields, of a single ray or of one lane of a packet. On an instance, the
+// top-level id is the instance's, and the normal is in the part's space.
+inline SurfaceHit surfaceHit(float t, const Vec3& normal, unsigned geometry, unsigned instance, unsigned primitive,
+                             float u, float v) {
+  SurfaceHit hit;
+  hit.t = t;
+  hit.geometric_normal = unitVector(normal);
+  hit.geometry = instance != RTC_INVALID_GEOMETRY_ID ? instance : geometry;
+  hit.primitive = primitive;
+  hit.u = u;
+  hit.v = v;
+  return hit;
+}
+
 inline bool EmbreeScene::intersect(const Ray& ray, float t_far, SurfaceHit& hit) const {
   if (ray_log_) ray_log_->push_back({ray.origin, ray.direction, t_far, ray.time, false});
   RTCIntersectContext context;
@@ -121,13 +135,8 @@ inline bool EmbreeScene::intersect(const Ray& ray, float t_far, SurfaceHit& hit)
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(scene_, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
-  hit.t = rh.ray.tfar;
-  hit.geometric_normal = unitVector(Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
-  // On an instance, the top-level id is the instance's; the normal is in the part's space.
-  hit.geometry = rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID ? rh.hit.instID[0] : rh.hit.geomID;
-  hit.primitive = rh.hit.primID;
-  hit.u = rh.hit.u;
-  hit.v = rh.hit.v;
+  hit = surfaceHit(rh.ray.tfar, Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z), rh.hit.geomID, rh.hit.instID[0],
+                   rh.hit.primID, rh.hit.u, rh.hit.v);
   return true;
 }
 
