@@ -41,6 +41,7 @@ void addPart(const rig::PartMesh& part, const shot::CharacterSpec& spec, render:
     mesh.name = part.name + ":" + group;
     mesh.positions.assign(part.positions.begin(), part.positions.end());
     for (render::Vec3& p : mesh.positions) p += spec.position;
+    mesh.uvs.assign(part.uvs.begin(), part.uvs.end());
     mesh.normals = areaWeightedNormals(mesh.positions, mesh.indices);
     mesh.deforming = moves;
     mesh.material = int(scene.materials.size());

@@ -32,6 +32,7 @@ struct TriangleMesh {
   std::vector<Vec3> positions_close;     // at shutter close; empty: not moving
   std::vector<Vec3> normals;             // per vertex, unit length; empty: shade with face normals
   std::vector<Vec3> normals_close;       // with positions_close, when both are given
+  std::vector<Vec2> uvs;                 // per vertex texture coordinates; empty: none (textures read (0, 0))
   std::vector<std::uint32_t> indices;    // three per triangle
   int material = 0;                      // index into SceneDescription::materials
   bool deforming = false;                // positions change from frame to frame: refit, don't rebuild

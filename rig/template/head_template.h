@@ -62,6 +62,7 @@ struct PartMesh {
   std::vector<Eigen::Vector3f> positions;
   std::vector<std::vector<int>> faces;  // counter-clockwise seen from outside
   std::vector<std::string> faceGroups;
+  std::vector<Eigen::Vector2f> uvs;  // per vertex; empty: the part has no texture coordinates
 };
 
 struct HeadParts {
