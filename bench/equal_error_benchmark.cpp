@@ -3,14 +3,18 @@
 // Cycles), renders each at several sample counts and at a reference count, and prints for each
 // renderer the render seconds and the RMSE against its own reference, then the time Orator
 // needs to reach Cycles' RMSE at 64 spp, as a ratio of the two times measured in the same run,
-// and both references' per-channel means (which must agree within 1 %).
+// and both references' per-channel means (which must agree within 1 %; 2 % for skin).
 //
 // The scenes (all synthetic):
 //   sphere  the issue's plain scene: a diffuse sphere on a diffuse ground, a 2 × 2 rect light of
 //           radiance 10 above it, a uniform environment of radiance 0.2, 256², depths 32;
 //   head    scenes/hello.yaml's head, unposed, under the studio rig (key, fill, rim, cyclorama);
-//   many    the head with 100 small rect lights around it as well.
-// So that both renderers compute the same image, every material becomes Lambertian with the
+//   many    the head with 100 small rect lights around it as well;
+//   skin    issue 16's: a skin-like sphere (3 cm across; Jensen et al.'s mean free paths, the
+//           default skin colour) on a diffuse ground under a rect light above and behind it, so
+//           that light shows through its rim, in a dim environment. Its material is the body
+//           alone, no coat (Cycles' Subsurface Scattering node, Random Walk, has none).
+// So that both renderers compute the same image, every other material becomes Lambertian with the
 // material's albedo, the clear covers (corneas) are left out, the lens is a pinhole, and both
 // filter pixels by a one-pixel box. Render time is scene preparation (subdivision, BVH, light
 // BVH) plus rendering for Orator, and bpy.ops.render.render() (sync, BVH, rendering) for Cycles,
@@ -42,6 +46,7 @@
 #include "description/color.h"
 #include "integrator/frame_renderer.h"
 #include "materials/diffuse_material.h"
+#include "materials/subsurface_material.h"
 #include "pipeline/scene_assembly.h"
 #include "renderer/scene_builders.h"
 #include "support/blender_location.h"
@@ -58,6 +63,9 @@ struct BenchScene {
   std::string name;
   render::SceneDescription scene;
   int width, height;
+  // The pixels whose per-channel means the two references must agree on (x, y, width,
+  // height); empty: the whole image.
+  std::vector<int> mean_region = {};
 };
 
 // A rect light from its radiance: Orator takes power, P = π L A (A in m²).
@@ -130,6 +138,31 @@ BenchScene manyLightScene() {
   return s;
 }
 
+BenchScene skinScene(float radius_scale) {
+  BenchScene s{"skin", {}, 256, 256};
+  render::SceneDescription& scene = s.scene;
+  // The sphere fills most of the frame; the light is out of view (30 degrees above the axis),
+  // and the means are the sphere's: a 128² square inside its disc.
+  s.mean_region = {64, 64, 128, 128};
+  scene.camera.position = {0, 1.5f, 5.5f};
+  scene.camera.look_at = {0, 1.5f, 0};
+  render::SubsurfaceParameters skin;
+  skin.albedo = render::Color(0.62f, 0.42f, 0.33f);
+  skin.specular = 0;
+  skin.radius *= radius_scale;
+  scene.materials = {std::make_shared<render::DiffuseMaterial>(render::Color::Constant(0.5f)),
+                     std::make_shared<render::SubsurfaceMaterial>(skin)};
+  render::TriangleMesh ground = test::floorQuad(50, 0, 0);
+  ground.name = "ground";
+  scene.meshes = {ground, test::uvSphere({0, 1.5f, 0}, 1.5f, 96, 192, 1)};
+  scene.rect_lights = {rectOfRadiance({0, 8, -6}, render::Vec3(0, -1, 0.8f).normalized(), 1.5f, 40,
+                                      render::Color::Ones())};
+  render::EnvironmentLight sky;
+  sky.uniform_radiance = render::Color::Constant(0.05f);
+  scene.environment = sky;
+  return s;
+}
+
 render::RenderSettings settingsFor(const BenchScene& s, int spp, std::uint32_t seed, int threads) {
   render::RenderSettings settings;
   settings.width = s.width;
@@ -191,8 +224,10 @@ void writeForCycles(const BenchScene& s, const render::FrameScene& prepared, con
       }
       obj << "\n";
     }
-    const render::Color albedo = s.scene.materials[size_t(m.material)]->albedo();
-    spec["meshes"].push_back({{"obj", name}, {"albedo", array(albedo)}});
+    const render::Material& material = *s.scene.materials[size_t(m.material)];
+    spec["meshes"].push_back({{"obj", name}, {"albedo", array(material.albedo())}});
+    if (const auto* subsurface = dynamic_cast<const render::SubsurfaceMaterial*>(&material))
+      spec["meshes"].back()["subsurface_radius"] = array(subsurface->parameters().radius);
   }
   std::ofstream(folder / "scene.json") << spec.dump(1);
 }
@@ -227,10 +262,14 @@ double rmse(const std::vector<float>& a, const std::vector<float>& b) {
   return std::sqrt(sum / double(a.size()));
 }
 
-render::Color channelMeans(const std::vector<float>& rgb) {
+render::Color channelMeans(const std::vector<float>& rgb, const BenchScene& s) {
+  const std::vector<int> all = {0, 0, s.width, s.height};
+  const std::vector<int>& r = s.mean_region.empty() ? all : s.mean_region;
   double m[3] = {0, 0, 0};
-  for (size_t i = 0; i < rgb.size(); ++i) m[i % 3] += rgb[i];
-  const double n = double(rgb.size() / 3);
+  for (int y = r[1]; y < r[1] + r[3]; ++y)
+    for (int x = r[0]; x < r[0] + r[2]; ++x)
+      for (int k = 0; k < 3; ++k) m[k] += rgb[3 * (size_t(y) * size_t(s.width) + size_t(x)) + size_t(k)];
+  const double n = double(r[2]) * r[3];
   return render::Color(float(m[0] / n), float(m[1] / n), float(m[2] / n));
 }
 
@@ -271,10 +310,11 @@ struct SceneResult {
 
 int main(int argc, char** argv) {
   CLI::App cli{"Orator vs Blender Cycles: render seconds and RMSE at several sample counts, time to equal RMSE"};
-  std::string scenes = "sphere,head,many", out = "equal_error", spp_list = "4,16,64", orator_spp_list = "4,16,64";
+  std::string scenes = "sphere,head,many,skin", out = "equal_error", spp_list = "4,16,64", orator_spp_list = "4,16,64";
   int reference_spp = 1024, threads = 2, rounds = 3;
   bool no_cycles = false;
-  cli.add_option("--scenes", scenes, "Comma-separated: sphere, head, many");
+  float skin_radius_scale = 1;
+  cli.add_option("--scenes", scenes, "Comma-separated: sphere, head, many, skin");
   cli.add_option("--out", out, "Folder for the scenes and renders (default ./equal_error)");
   cli.add_option("--cycles-spp", spp_list, "Cycles' sample counts (must include 64)");
   cli.add_option("--orator-spp", orator_spp_list, "Orator's sample counts");
@@ -282,6 +322,9 @@ int main(int argc, char** argv) {
   cli.add_option("--threads", threads, "Render threads for both")->check(CLI::Range(1, 256));
   cli.add_option("--rounds", rounds, "Alternating timed rounds; each time is the median")->check(CLI::Range(1, 99));
   cli.add_flag("--no-cycles", no_cycles, "Orator's figures only");
+  cli.add_option("--skin-radius-scale", skin_radius_scale,
+                 "Scale on the skin sphere's mean free paths (0.01: nearly a flat surface's albedo)")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(cli, argc, argv);
   const std::vector<int> cycles_counts = parseCounts(spp_list), orator_counts = parseCounts(orator_spp_list);
   if (std::find(cycles_counts.begin(), cycles_counts.end(), 64) == cycles_counts.end()) {
@@ -300,9 +343,10 @@ int main(int argc, char** argv) {
       BenchScene s = name == "sphere" ? sphereScene()
                      : name == "head" ? headScene()
                      : name == "many" ? manyLightScene()
+                     : name == "skin" ? skinScene(skin_radius_scale)
                                       : BenchScene{};
       if (s.name.empty()) {
-        std::cerr << "--scenes: unknown scene '" << name << "' (sphere, head or many)\n";
+        std::cerr << "--scenes: unknown scene '" << name << "' (sphere, head, many or skin)\n";
         return 2;
       }
       const fs::path folder = fs::path(out) / s.name;
@@ -333,13 +377,13 @@ int main(int argc, char** argv) {
       if (blender) {
         runCycles(std::to_string(reference_spp));
         cycles_reference = readRgb(folder / ("cycles_" + std::to_string(reference_spp) + ".exr"));
-        r.cycles_mean = channelMeans(cycles_reference);
+        r.cycles_mean = channelMeans(cycles_reference, s);
         r.has_cycles = true;
       }
       const render::Film reference_film = render::renderFrame(prepared, settingsFor(s, reference_spp, 1, threads)).film;
       const std::vector<float> reference = rgbOf(reference_film);
       writeRgb(folder / ("orator_" + std::to_string(reference_spp) + ".exr"), s.width, s.height, reference);
-      r.orator_mean = channelMeans(reference);
+      r.orator_mean = channelMeans(reference, s);
 
       // The timed renders, in alternating rounds (Cycles' sample counts, then Orator's), each
       // count's time the median over the rounds: the machine's load then weighs on both alike.
@@ -375,9 +419,10 @@ int main(int argc, char** argv) {
                   r.orator_mean.y(), r.orator_mean.z());
       if (r.has_cycles) {
         const render::Color ratio = r.orator_mean.cwiseQuotient(r.cycles_mean);
-        std::printf(", Cycles %.5f %.5f %.5f; Orator / Cycles %.4f %.4f %.4f (%s)\n", r.cycles_mean.x(),
+        const float tolerance = s.name == "skin" ? 0.02f : 0.01f;
+        std::printf(", Cycles %.5f %.5f %.5f; Orator / Cycles %.4f %.4f %.4f (%s %.0f %%)\n", r.cycles_mean.x(),
                     r.cycles_mean.y(), r.cycles_mean.z(), ratio.x(), ratio.y(), ratio.z(),
-                    (ratio.array() - 1).abs().maxCoeff() <= 0.01f ? "within 1 %" : "NOT within 1 %");
+                    (ratio.array() - 1).abs().maxCoeff() <= tolerance ? "within" : "NOT within", 100 * tolerance);
         const Point& c64 = *std::find_if(r.cycles.begin(), r.cycles.end(), [](const Point& p) { return p.spp == 64; });
         const double t = timeToReach(r.orator, c64.rmse);
         std::printf(

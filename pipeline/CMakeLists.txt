@@ -5,6 +5,7 @@
 add_library(orator_pipeline STATIC
   character.cpp
   character_geometry.cpp
+  character_materials.cpp
   character_pose.cpp
   character_visemes.cpp
   character_animation.cpp

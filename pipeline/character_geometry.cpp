@@ -3,26 +3,11 @@
 #include <map>
 
 #include "face/face_model.h"
-#include "materials/diffuse_material.h"
-#include "materials/rough_dielectric.h"
 #include "pipeline/character.h"
+#include "pipeline/character_materials.h"
 
 namespace orator::pipeline {
 namespace {
-
-// Stand-in materials until the skin, eye and teeth materials arrive: plain diffuse albedos
-// measured from reference photographs' mid-tones, and a clear cornea (n = 1.376, Gullstrand's
-// model eye).
-render::Color partColor(const std::string& group, const shot::CharacterSpec& spec) {
-  if (group == "iris") return spec.iris_color;
-  if (group == "pupil") return {0.01f, 0.01f, 0.01f};
-  if (group == "sclera") return {0.80f, 0.78f, 0.74f};
-  if (group == "teeth") return {0.80f, 0.76f, 0.66f};
-  if (group == "gum") return {0.60f, 0.28f, 0.28f};
-  if (group == "mouth") return {0.42f, 0.16f, 0.16f};  // the mouth's lining, in the shade
-  if (group == "tongue") return {0.62f, 0.30f, 0.30f};
-  return {0.5f, 0.5f, 0.5f};
-}
 
 // A part's faces, fan-triangulated, split by material group, with area-weighted smooth normals
 // so that an eyeball reads round.
@@ -46,10 +31,7 @@ void addPart(const rig::PartMesh& part, const shot::CharacterSpec& spec, render:
     mesh.deforming = moves;
     mesh.material = int(scene.materials.size());
     mesh.casts_shadows = !cornea;
-    if (cornea)
-      scene.materials.push_back(std::make_shared<render::RoughDielectric>(1.376f, render::GgxDistribution(0.02f)));
-    else
-      scene.materials.push_back(std::make_shared<render::DiffuseMaterial>(partColor(group, spec)));
+    scene.materials.push_back(partMaterial(group, spec));
     scene.meshes.push_back(std::move(mesh));
   }
 }
@@ -82,7 +64,7 @@ void addHeadGeometry(const rig::Shape& shape, const rig::HeadParts& parts, const
   skin.uvs = head.skin.uvs;
   for (const auto& corners : head.skin.faceUvs) skin.uv_indices.insert(skin.uv_indices.end(), corners.begin(), corners.end());
   skin.material = int(scene.materials.size());
-  scene.materials.push_back(std::make_shared<render::DiffuseMaterial>(spec.skin_color));
+  scene.materials.push_back(skinMaterial(spec));
   scene.subdivision_surfaces.push_back(std::move(skin));
 
   // The lower jaw's parts move with the performance (character_pose.h): refit, not static.

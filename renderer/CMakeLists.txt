@@ -19,6 +19,7 @@ add_library(orator_renderer STATIC
   lights/light_bvh.cpp
   lights/light_sampler.cpp
   integrator/path_tracer.cpp
+  integrator/subsurface_walk.cpp
   integrator/frame_renderer.cpp
   film/pixel_filter.cpp
   film/exr_writer.cpp

@@ -10,7 +10,9 @@
 # tracing, not Blender's start-up or the file writes.
 #
 # The JSON is in Orator's frame (centimetres, Y up); Blender's is Z up, so (x, y, z) maps to
-# (x, -z, y), 1 cm to 1 unit. Materials are Lambertian (Diffuse BSDF), lights are one- or
+# (x, -z, y), 1 cm to 1 unit. Materials are Lambertian (Diffuse BSDF), or a Subsurface
+# Scattering node (Random Walk; $ORATOR_CYCLES_SSS picks another falloff) where the mesh has a
+# subsurface radius, lights are one- or
 # two-sided rectangles given by their radiance, the world a uniform radiance. Every bounce
 # limit is the scene's; no clamping, no denoising, no adaptive sampling, a one-pixel box filter,
 # so Cycles renders the unbiased estimate of each pixel that Orator renders.
@@ -139,11 +141,23 @@ def add_mesh(scene, folder, i, m):
     material.use_nodes = True
     nodes = material.node_tree.nodes
     nodes.clear()
-    bsdf = nodes.new("ShaderNodeBsdfDiffuse")
-    bsdf.inputs["Color"].default_value = list(m["albedo"]) + [1]
-    bsdf.inputs["Roughness"].default_value = 0
+    if "subsurface_radius" in m:
+        # Orator's subsurface body without its coat: random walk, radius the mean free path.
+        bsdf = nodes.new("ShaderNodeSubsurfaceScattering")
+        bsdf.falloff = os.environ.get("ORATOR_CYCLES_SSS", "RANDOM_WALK")
+        bsdf.inputs["Color"].default_value = list(m["albedo"]) + [1]
+        bsdf.inputs["Scale"].default_value = 1.0
+        bsdf.inputs["Radius"].default_value = list(m["subsurface_radius"])
+        if "Anisotropy" in bsdf.inputs:
+            bsdf.inputs["Anisotropy"].default_value = 0.0
+        output_name = "BSSRDF"
+    else:
+        bsdf = nodes.new("ShaderNodeBsdfDiffuse")
+        bsdf.inputs["Color"].default_value = list(m["albedo"]) + [1]
+        bsdf.inputs["Roughness"].default_value = 0
+        output_name = "BSDF"
     output = nodes.new("ShaderNodeOutputMaterial")
-    material.node_tree.links.new(bsdf.outputs["BSDF"], output.inputs["Surface"])
+    material.node_tree.links.new(bsdf.outputs[output_name], output.inputs["Surface"])
     for obj in set(bpy.data.objects) - before:
         obj.data.materials.clear()
         obj.data.materials.append(material)

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "description/color.h"
 #include "materials/material.h"
 #include "materials/shading_frame.h"
 #include "sampling/owen_sobol_batch.h"
+#include "integrator/subsurface_walk.h"
 #include "scene/ray_offset.h"
 #include "scene/unit_vector.h"
 
@@ -68,6 +70,12 @@ struct SurfacePoint {
   Vec3 geometric_normal;  // unit length, towards the mesh's outside
   Vec3 shading_normal;    // unit length, on geometric_normal's side
   bool front_face;        // the ray arrives from the outside
+};
+
+// Where a walk left a subsurface body, and the lobe through which light leaves there.
+struct WalkExitVertex {
+  SurfacePoint surface;
+  const Material* lobe;
 };
 
 Vec3 lerp(const Vec3& a, const Vec3& b, float t) { return a + t * (b - a); }
@@ -141,6 +149,9 @@ PathSample PathTracer::traceFromFirstHit(const Ray& camera_ray, const SurfaceHit
   // but nothing more is sampled there (Cycles' "terminate on the next surface").
   bool last_segment = false;
   SurfaceHit hit = first_hit;
+  // Set when a walk through a subsurface body has just left it: the next vertex, in place of a
+  // traced hit.
+  std::optional<WalkExitVertex> walk_exit;
   // The weight of emission a BSDF-sampled ray found. Without MIS, light sampling alone accounts
   // for a light wherever it could have sampled it (light_pdf > 0), and BSDF rays for the rest:
   // what the camera sees through clear covers, a sky that light sampling leaves to BSDF rays.
@@ -161,75 +172,91 @@ PathSample PathTracer::traceFromFirstHit(const Ray& camera_ray, const SurfaceHit
       result.radiance += c;
     };
 
-    // The camera ray's hit is given; an escaped camera ray never gets here (trace()).
-    if (bounce > 0 && !scene_.bvh().intersect(ray, kInfinity, hit)) {
-      if (environment) {
-        const float weight = misWeight(previous_bsdf_pdf, lights.environmentPdf(previous, previous_direction));
-        if (weight > 0) add(environment->radiance(ray.direction) * weight, bounce > 1);
+    // The vertex to scatter from: where the last walk left a subsurface body, or the surface the
+    // ray finds next.
+    const Material* material;
+    SurfacePoint surface;
+    bool clear_cover = false;
+    ShadingFrame frame = ShadingFrame::fromNormal(Vec3::UnitZ());
+    Vec3 wo;
+    if (walk_exit) {
+      material = walk_exit->lobe;
+      surface = walk_exit->surface;
+      walk_exit.reset();
+      // The exit lobe looks outwards and ignores wo.
+      frame = ShadingFrame::fromNormal(surface.shading_normal);
+      wo = Vec3::UnitZ();
+    } else {
+      // The camera ray's hit is given; an escaped camera ray never gets here (trace()).
+      if (bounce > 0 && !scene_.bvh().intersect(ray, kInfinity, hit)) {
+        if (environment) {
+          const float weight = misWeight(previous_bsdf_pdf, lights.environmentPdf(previous, previous_direction));
+          if (weight > 0) add(environment->radiance(ray.direction) * weight, bounce > 1);
+        }
+        break;
       }
-      break;
-    }
 
-    const GeometryRef geometry = scene_.geometry(hit.geometry);
-    if (geometry.kind != GeometryRef::Kind::Mesh) {
-      // An emitter: lights do not reflect, so the path ends here.
-      const Vec3 point = ray.origin + hit.t * ray.direction;
-      Color emitted;
-      float light_pdf;
-      if (geometry.kind == GeometryRef::Kind::RectLight) {
-        emitted = lights.rectRadiance(geometry.index, -ray.direction);
-        light_pdf = lights.rectPdf(geometry.index, previous, point, hit.geometric_normal);
-      } else {
-        emitted = lights.sphereRadiance(geometry.index);
-        light_pdf = lights.spherePdf(geometry.index, previous);
+      const GeometryRef geometry = scene_.geometry(hit.geometry);
+      if (geometry.kind != GeometryRef::Kind::Mesh) {
+        // An emitter: lights do not reflect, so the path ends here.
+        const Vec3 point = ray.origin + hit.t * ray.direction;
+        Color emitted;
+        float light_pdf;
+        if (geometry.kind == GeometryRef::Kind::RectLight) {
+          emitted = lights.rectRadiance(geometry.index, -ray.direction);
+          light_pdf = lights.rectPdf(geometry.index, previous, point, hit.geometric_normal);
+        } else {
+          emitted = lights.sphereRadiance(geometry.index);
+          light_pdf = lights.spherePdf(geometry.index, previous);
+        }
+        const float weight = misWeight(previous_bsdf_pdf, light_pdf);
+        if (weight > 0) add(emitted * weight, bounce > 1);
+        if (bounce == 0) {
+          result.depth = camera.viewDepth(point);
+          result.covered = true;
+        }
+        break;
       }
-      const float weight = misWeight(previous_bsdf_pdf, light_pdf);
-      if (weight > 0) add(emitted * weight, bounce > 1);
+
+      if (last_segment) break;
+      const TriangleMesh& mesh = scene_.shadingMeshes()[geometry.index];
+      material = description.materials[size_t(mesh.material)].get();
+      surface = surfacePoint(mesh, hit, ray);
+      // Materials take wo.z < 0 as a view from inside (the far side of the shading normal). Where
+      // the interpolated normal puts wo on the other side than the true surface does (silhouettes
+      // of coarse meshes), the true surface's normal shades instead.
+      frame = ShadingFrame::fromNormal(surface.shading_normal);
+      wo = frame.toLocal(-ray.direction);
+      if ((wo.z() > 0) != surface.front_face) {
+        frame = ShadingFrame::fromNormal(surface.geometric_normal);
+        wo = frame.toLocal(-ray.direction);
+      }
+      // A clear cover (a cornea) lets shadow rays through: the vertex before it already took the
+      // light beyond it, so here it only reflects light, and a path through it keeps the MIS
+      // state of the vertex before (below).
+      clear_cover = !mesh.casts_shadows;
       if (bounce == 0) {
-        result.depth = camera.viewDepth(point);
+        result.hit_surface = true;
         result.covered = true;
+        result.albedo = material->albedo();
+        result.normal = surface.front_face ? surface.shading_normal : Vec3(-surface.shading_normal);
+        result.position = surface.position;
+        result.depth = camera.viewDepth(surface.position);
+        result.object = int(geometry.index);
+        result.material = mesh.material;
       }
-      break;
     }
-
-    if (last_segment) break;
     // The same dimensions every bounce keep each bounce's samples stratified; they are drawn
     // only once the path has a surface to scatter from (most camera rays here miss).
     // Stratification pays on the first bounces; deeper ones draw cheap independent randoms.
     const BounceRandoms u = bounce < kStratifiedBounces ? BounceRandoms::stratified(sampler)
                                                         : BounceRandoms::independent(sampler, settings_, bounce);
-    const TriangleMesh& mesh = scene_.shadingMeshes()[geometry.index];
-    const Material& material = *description.materials[size_t(mesh.material)];
-    const SurfacePoint surface = surfacePoint(mesh, hit, ray);
-    // Materials take wo.z < 0 as a view from inside (the far side of the shading normal). Where
-    // the interpolated normal puts wo on the other side than the true surface does (silhouettes
-    // of coarse meshes), the true surface's normal shades instead.
-    ShadingFrame frame = ShadingFrame::fromNormal(surface.shading_normal);
-    Vec3 wo = frame.toLocal(-ray.direction);
-    if ((wo.z() > 0) != surface.front_face) {
-      frame = ShadingFrame::fromNormal(surface.geometric_normal);
-      wo = frame.toLocal(-ray.direction);
-    }
-    // A clear cover (a cornea) lets shadow rays through: the vertex before it already took the
-    // light beyond it, so here it only reflects light, and a path through it keeps the MIS state
-    // of the vertex before (below).
-    const bool clear_cover = !mesh.casts_shadows;
     // Where light may reach this point from: the true surface's side that the viewer is on, and
     // both sides if the material transmits (a transmitting material's relative index is never 1,
     // material.h).
     const ShadingPoint here{surface.position,
                             surface.front_face ? surface.geometric_normal : Vec3(-surface.geometric_normal),
-                            material.transmissionEta(wo) != 1.0f};
-    if (bounce == 0) {
-      result.hit_surface = true;
-      result.covered = true;
-      result.albedo = material.albedo();
-      result.normal = surface.front_face ? surface.shading_normal : Vec3(-surface.shading_normal);
-      result.position = surface.position;
-      result.depth = camera.viewDepth(surface.position);
-      result.object = int(geometry.index);
-      result.material = mesh.material;
-    }
+                            material->transmissionEta(wo) != 1.0f};
 
     // Next-event estimation.
     if (!lights.empty()) {
@@ -240,7 +267,7 @@ PathSample PathTracer::traceFromFirstHit(const Ray& camera_ray, const SurfaceHit
         // The shading normal may put a light in front that the true surface has behind it (or
         // the reverse): then no light passes, or it would leak through thin lids and lips.
         const bool sides_agree = outside == (wi.z() > 0);
-        const Color f = sides_agree && !(transmitted && clear_cover) ? material.evaluate(wo, wi) : Color::Zero();
+        const Color f = sides_agree && !(transmitted && clear_cover) ? material->evaluate(wo, wi) : Color::Zero();
         if (!f.isZero()) {
           const Vec3 origin =
               offsetRayOrigin(surface.position, outside ? surface.geometric_normal : Vec3(-surface.geometric_normal));
@@ -256,12 +283,12 @@ PathSample PathTracer::traceFromFirstHit(const Ray& camera_ray, const SurfaceHit
           ++rays.shadow;
           if (!scene_.bvh().occluded(origin, direction, distance, ray.time)) {
             const float cos_theta = absCosTheta(wi);
-            const float weight = (light->delta || !mis) ? 1.0f : powerHeuristic(light->pdf, material.pdf(wo, wi));
+            const float weight = (light->delta || !mis) ? 1.0f : powerHeuristic(light->pdf, material->pdf(wo, wi));
             // Lights are in the camera's medium. Radiance / n^2 is invariant, so the light
             // arrives in the medium on wi's side (another than the camera's only behind clear
             // covers) scaled by that medium's n^2 relative to the camera's: eta_scale, times
             // eta'^2 if wi crosses this interface. Fresnel at the covers is left out.
-            const float eta_wi = transmitted ? material.transmissionEta(wo) : 1.0f;
+            const float eta_wi = transmitted ? material->transmissionEta(wo) : 1.0f;
             const float medium_scale = eta_scale * eta_wi * eta_wi;
             add(f.cwiseProduct(light->radiance) * (cos_theta * weight * medium_scale / light->pdf), bounce > 0);
           }
@@ -270,8 +297,33 @@ PathSample PathTracer::traceFromFirstHit(const Ray& camera_ray, const SurfaceHit
     }
 
     // Continue the path by sampling the material.
-    const auto scattered = material.sample(wo, u.lobe, u.bsdf);
+    const auto scattered = material->sample(wo, u.lobe, u.bsdf);
     if (!scattered || scattered->pdf <= 0 || scattered->weight.isZero()) break;
+    if (scattered->subsurface) {
+      // Into the body: walk it, and scatter next from where the walk leaves (its exit lobe
+      // counts as the diffuse bounce).
+      if (bounce + 1 >= settings_.depths.total) break;
+      const Vec3 into = frame.toWorld(scattered->wi);
+      const Vec3 inward_normal = surface.front_face ? Vec3(-surface.geometric_normal) : surface.geometric_normal;
+      if (into.dot(inward_normal) <= 0) break;  // the shading normal's side disagrees (see NEE)
+      const SubsurfaceBody& body = *material->subsurface();
+      const auto walked = walkSubsurface(scene_.bvh(), hit.geometry, surface.position, inward_normal, unitVector(into),
+                                         ray.time, *body.medium, {settings_.seed, sampler.key(), std::uint32_t(bounce)},
+                                         rays);
+      if (!walked) break;
+      throughput = throughput.cwiseProduct(scattered->weight).cwiseProduct(walked->weight);
+      const TriangleMesh& body_mesh = scene_.shadingMeshes()[scene_.geometry(walked->hit.geometry).index];
+      walk_exit = WalkExitVertex{surfacePoint(body_mesh, walked->hit, walked->ray), body.exit_lobe};
+      walk_exit->surface.front_face = true;  // the exit lobe sends light outwards
+      previous_bsdf_pdf = scattered->pdf;
+      previous = here;
+      if (bounce + 1 >= kRouletteStartDepth) {
+        const float survival = std::min(1.0f, throughput.maxCoeff() * eta_scale);
+        if (survival <= 0 || u.roulette >= survival) break;
+        throughput /= survival;
+      }
+      continue;
+    }
     if (bounce + 1 >= settings_.depths.total) {
       last_segment = true;
     } else if (scattered->transmission) {

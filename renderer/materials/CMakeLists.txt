@@ -4,6 +4,8 @@ target_sources(orator_renderer PRIVATE
   diffuse_material.cpp
   rough_conductor.cpp
   rough_dielectric.cpp
+  subsurface_material.cpp
+  chandrasekhar_h.cpp
   microfacet_ggx.cpp
   fresnel.cpp
   microfacet_albedo.cpp

@@ -27,6 +27,19 @@ struct MaterialSample {
   // of a transmission already holds 1/eta^2; an integrator that wants Russian roulette to see
   // the throughput without that scaling multiplies by eta^2 (pbrt-v4's "etaScale").
   float eta = 1;
+  // Light enters the material's body (Material::subsurface()): wi points into the surface, and
+  // the integrator walks the body to find where the light leaves.
+  bool subsurface = false;
+};
+
+class Material;
+struct SubsurfaceMedium;
+
+// What the integrator needs to walk a subsurface material's body (materials/subsurface_material.h):
+// the medium, and the lobe through which light leaves it.
+struct SubsurfaceBody {
+  const SubsurfaceMedium* medium;
+  const Material* exit_lobe;
 };
 
 // How a material reads in an interchange format's simple surface (USD's UsdPreviewSurface,
@@ -60,6 +73,8 @@ class Material {
     (void)wo;
     return 1;
   }
+  // The body that MaterialSample::subsurface samples enter; null for a material without one.
+  virtual const SubsurfaceBody* subsurface() const { return nullptr; }
 };
 
 }  // namespace orator::render

@@ -9,6 +9,7 @@
 #include "integrator/frame_renderer.h"
 #include "materials/rough_conductor.h"
 #include "materials/rough_dielectric.h"
+#include "materials/subsurface_material.h"
 #include "scene_builders.h"
 
 using namespace orator::render;
@@ -141,4 +142,23 @@ TEST_CASE("white furnace: an albedo-1 sphere under a shadow-free glass cover ren
       CHECK(spot.standard_error < 0.003);
     }
   }
+}
+
+TEST_CASE("white furnace: an albedo-1 subsurface sphere renders 1 through its coat, walk and exit lobe",
+          "[integrator][physics][furnace][subsurface]") {
+  // The mean free path is a tenth of the sphere's radius and a third of it, the coat smooth and
+  // rough: light that enters must all come out again somewhere, and the coat's reflection plus
+  // what enters must make 1. Without the exit lobe's normalisation (1 / (1 - mean coat albedo))
+  // the sphere renders several per cent too dark.
+  for (float radius : {1.0f, 3.0f})
+    for (float roughness : {0.1f, 0.6f}) {
+      SubsurfaceParameters p;
+      p.albedo = Color::Ones();
+      p.radius = Color::Constant(radius);
+      p.roughness = roughness;
+      p.roughness_2 = std::min(1.0f, 2 * roughness);
+      std::ostringstream what;
+      what << "subsurface radius " << radius << " cm, roughness " << roughness;
+      requireFurnace(std::make_shared<SubsurfaceMaterial>(p), what.str(), 6);
+    }
 }

@@ -11,5 +11,7 @@ orator_add_test_executable(material_tests
     diffuse_material_test.cpp
     rough_conductor_test.cpp
     rough_dielectric_test.cpp
+    chandrasekhar_h_test.cpp
+    subsurface_material_test.cpp
   LIBRARIES orator_renderer)
 target_include_directories(material_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

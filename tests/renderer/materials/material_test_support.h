@@ -18,8 +18,8 @@ Chi2Outcome chi2MaterialTest(const Material& material, const Vec3& wo, const Chi
 
 // The χ² runs in this suite form one family: a correct implementation fails any of them with
 // probability 1 %, each run being tested at sidakSignificance(0.01, kChi2RunsInSuite). Update the
-// count when adding runs (GGX 16, diffuse 4, rough conductor 20, rough dielectric 32).
-constexpr int kChi2RunsInSuite = 72;
+// count when adding runs (GGX 16, diffuse 4, rough conductor 20, rough dielectric 32, subsurface 7).
+constexpr int kChi2RunsInSuite = 79;
 
 // Runs a χ² test for each wo at the suite's per-run significance and returns one line per
 // rejected wo (empty when all pass).
