@@ -32,7 +32,10 @@ struct TriangleMesh {
   std::vector<Vec3> positions_close;     // at shutter close; empty: not moving
   std::vector<Vec3> normals;             // per vertex, unit length; empty: shade with face normals
   std::vector<Vec3> normals_close;       // with positions_close, when both are given
-  std::vector<Vec2> uvs;                 // per vertex texture coordinates; empty: none (textures read (0, 0))
+  // Texture coordinates: corner c (of `indices`) has uvs[uv_indices[c]], or uvs[indices[c]] when
+  // uv_indices is empty (per vertex). Empty uvs: none (textures read at (0, 0)).
+  std::vector<Vec2> uvs;
+  std::vector<std::uint32_t> uv_indices;
   std::vector<std::uint32_t> indices;    // three per triangle
   int material = 0;                      // index into SceneDescription::materials
   bool deforming = false;                // positions change from frame to frame: refit, don't rebuild

@@ -70,6 +70,7 @@ struct SurfacePoint {
   Vec3 geometric_normal;  // unit length, towards the mesh's outside
   Vec3 shading_normal;    // unit length, on geometric_normal's side
   bool front_face;        // the ray arrives from the outside
+  Vec2 uv = Vec2::Zero();  // texture coordinates; zero on a mesh without them
 };
 
 // Where a walk left a subsurface body, and the lobe through which light leaves there.
@@ -114,6 +115,10 @@ SurfacePoint surfacePoint(const TriangleMesh& mesh, const SurfaceHit& hit, const
     shading = normal_matrix * shading;
   }
   SurfacePoint s;
+  if (!mesh.uvs.empty()) {
+    const std::uint32_t* uv_corner = mesh.uv_indices.empty() ? corner : &mesh.uv_indices[3 * size_t(hit.primitive)];
+    s.uv = w0 * mesh.uvs[uv_corner[0]] + hit.u * mesh.uvs[uv_corner[1]] + hit.v * mesh.uvs[uv_corner[2]];
+  }
   s.position = position;
   s.geometric_normal = shading.dot(geometric) < 0 ? Vec3(-geometric) : geometric;
   s.shading_normal = shading.squaredNorm() > 0 ? unitVector(shading) : s.geometric_normal;
@@ -238,7 +243,7 @@ PathSample PathTracer::traceFromFirstHit(const Ray& camera_ray, const SurfaceHit
       if (bounce == 0) {
         result.hit_surface = true;
         result.covered = true;
-        result.albedo = material->albedo();
+        result.albedo = material->albedoAt(surface.uv);
         result.normal = surface.front_face ? surface.shading_normal : Vec3(-surface.shading_normal);
         result.position = surface.position;
         result.depth = camera.viewDepth(surface.position);
@@ -308,12 +313,12 @@ PathSample PathTracer::traceFromFirstHit(const Ray& camera_ray, const SurfaceHit
       if (into.dot(inward_normal) <= 0) break;  // the shading normal's side disagrees (see NEE)
       const SubsurfaceBody& body = *material->subsurface();
       const auto walked = walkSubsurface(scene_.bvh(), hit.geometry, surface.position, inward_normal, unitVector(into),
-                                         ray.time, *body.medium, {settings_.seed, sampler.key(), std::uint32_t(bounce)},
+                                         ray.time, body.mediumAt(surface.uv), {settings_.seed, sampler.key(), std::uint32_t(bounce)},
                                          rays);
       if (!walked) break;
       throughput = throughput.cwiseProduct(scattered->weight).cwiseProduct(walked->weight);
       const TriangleMesh& body_mesh = scene_.shadingMeshes()[scene_.geometry(walked->hit.geometry).index];
-      walk_exit = WalkExitVertex{surfacePoint(body_mesh, walked->hit, walked->ray), body.exit_lobe};
+      walk_exit = WalkExitVertex{surfacePoint(body_mesh, walked->hit, walked->ray), &body.exitLobe()};
       walk_exit->surface.front_face = true;  // the exit lobe sends light outwards
       previous_bsdf_pdf = scattered->pdf;
       previous = here;

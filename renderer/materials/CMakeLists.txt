@@ -6,6 +6,7 @@ target_sources(orator_renderer PRIVATE
   rough_dielectric.cpp
   subsurface_material.cpp
   chandrasekhar_h.cpp
+  image_texture.cpp
   microfacet_ggx.cpp
   fresnel.cpp
   microfacet_albedo.cpp

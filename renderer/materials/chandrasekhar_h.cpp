@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <stdexcept>
 
@@ -94,10 +95,11 @@ const std::vector<double>& sphericalAlbedoTable() {
 double singleScatteringAlbedoFor(double albedo) {
   const std::vector<double>& table = sphericalAlbedoTable();
   albedo = std::clamp(albedo, 0.0, 1.0);
-  // The first step whose end falls to or below the albedo, then linear within it.
-  int k = 0;
-  while (k < kSteps && table[size_t(k + 1)] > albedo) ++k;
-  if (k == kSteps) return 0;
+  // The first step whose end falls to or below the albedo (the table decreases), then linear
+  // within it.
+  const auto end = std::lower_bound(table.begin() + 1, table.end(), albedo, std::greater<double>());
+  if (end == table.end()) return 0;
+  const int k = int(end - table.begin()) - 1;
   const double a = table[size_t(k)], b = table[size_t(k + 1)];
   const double s = (k + (a - albedo) / (a - b)) / kSteps;
   return 1 - s * s;

@@ -33,13 +33,21 @@ struct MaterialSample {
 };
 
 class Material;
-struct SubsurfaceMedium;
+
+// A subsurface body's medium, per RGB channel.
+struct SubsurfaceMedium {
+  Color extinction;                 // sigma_t in 1/cm
+  Color single_scattering_albedo;  // omega = sigma_s / sigma_t
+};
 
 // What the integrator needs to walk a subsurface material's body (materials/subsurface_material.h):
-// the medium, and the lobe through which light leaves it.
-struct SubsurfaceBody {
-  const SubsurfaceMedium* medium;
-  const Material* exit_lobe;
+// the medium where light enters (textures vary it over the surface), and the lobe through which
+// light leaves.
+class SubsurfaceBody {
+ public:
+  virtual ~SubsurfaceBody() = default;
+  virtual SubsurfaceMedium mediumAt(const Vec2& uv) const = 0;
+  virtual const Material& exitLobe() const = 0;
 };
 
 // How a material reads in an interchange format's simple surface (USD's UsdPreviewSurface,
@@ -65,6 +73,11 @@ class Material {
   virtual std::optional<MaterialSample> sample(const Vec3& wo, float u_lobe, const Vec2& u) const = 0;
   // For the albedo AOV (denoisers): a reflectance-like colour in [0,1].
   virtual Color albedo() const = 0;
+  // The same at a texture coordinate, for a textured material.
+  virtual Color albedoAt(const Vec2& uv) const {
+    (void)uv;
+    return albedo();
+  }
   virtual PreviewSurface preview() const = 0;
   // n(far side) / n(wo's side) of the interface that a transmission from wo crosses; 1 for a
   // material that transmits nothing. The integrator needs it for light reaching a point through

@@ -78,8 +78,7 @@ SubsurfaceMaterial::SubsurfaceMaterial(const SubsurfaceParameters& p)
             return DirectionalAlbedo::Sample{w * ((1 - m) * a.value + m * b.value), a.pattern + 2 * b.pattern};
           },
           false, false),
-      exit_lobe_(coat_albedo_),
-      body_{&medium_, &exit_lobe_} {
+      exit_lobe_(coat_albedo_) {
   requireInRange(p.albedo.allFinite() && p.albedo.minCoeff() >= 0 && p.albedo.maxCoeff() <= 1,
                  "albedo must lie in [0, 1] in every channel");
   requireInRange(p.radius.allFinite() && p.radius.minCoeff() > 0, "radius must be positive in every channel");
@@ -92,6 +91,19 @@ SubsurfaceMaterial::SubsurfaceMaterial(const SubsurfaceParameters& p)
     medium_.extinction[c] = 1 / p.radius[c];
     medium_.single_scattering_albedo[c] = float(singleScatteringAlbedoFor(p.albedo[c]));
   }
+}
+
+Color SubsurfaceMaterial::albedoAt(const Vec2& uv) const {
+  if (!parameters_.albedo_texture) return parameters_.albedo;
+  return parameters_.albedo_texture->lookup(uv).cwiseMax(0.0f).cwiseMin(1.0f);
+}
+
+SubsurfaceMedium SubsurfaceMaterial::mediumAt(const Vec2& uv) const {
+  if (!parameters_.albedo_texture) return medium_;
+  SubsurfaceMedium medium = medium_;
+  const Color albedo = albedoAt(uv);
+  for (int c = 0; c < 3; ++c) medium.single_scattering_albedo[c] = float(singleScatteringAlbedoFor(albedo[c]));
+  return medium;
 }
 
 PreviewSurface SubsurfaceMaterial::preview() const {

@@ -40,6 +40,11 @@
 //              and 0.7, wet tissue (lips, gums) 0.2-0.3.
 //   lobe_mix   weight m of the second lobe, in [0, 1].
 //   specular   w, the coat's reflectance scale in [0, 1] (lower in pores).
+//   albedo_texture  optional: the albedo over the surface (materials/image_texture.h), read
+//              where light enters the body, as Cycles does with no texture blur.
+#include <memory>
+
+#include "materials/image_texture.h"
 #include "materials/material.h"
 #include "materials/microfacet_albedo.h"
 #include "materials/microfacet_ggx.h"
@@ -54,12 +59,9 @@ struct SubsurfaceParameters {
   float roughness_2 = 0.7f;
   float lobe_mix = 0.15f;
   float specular = 1.0f;
-};
-
-// The body's medium, per RGB channel.
-struct SubsurfaceMedium {
-  Color extinction;                 // sigma_t in 1/cm
-  Color single_scattering_albedo;  // omega = sigma_s / sigma_t
+  // Where given, the albedo at each texture coordinate, in place of `albedo` (which then only
+  // stands for the material in previews).
+  std::shared_ptr<const ImageTexture> albedo_texture;
 };
 
 // Where a walk leaves the body: f(wi) = (1 - E_c(wi)) / (pi (1 - Ē_c)) towards +z, sampled by
@@ -78,7 +80,7 @@ class SubsurfaceExitLobe final : public Material {
   float scale_;  // 1 / (1 - Ē_c)
 };
 
-class SubsurfaceMaterial final : public Material {
+class SubsurfaceMaterial final : public Material, public SubsurfaceBody {
  public:
   // Throws std::invalid_argument naming the parameter that is out of range.
   explicit SubsurfaceMaterial(const SubsurfaceParameters& parameters);
@@ -89,8 +91,11 @@ class SubsurfaceMaterial final : public Material {
   float pdf(const Vec3& wo, const Vec3& wi) const override;
   std::optional<MaterialSample> sample(const Vec3& wo, float u_lobe, const Vec2& u) const override;
   Color albedo() const override { return parameters_.albedo; }
+  Color albedoAt(const Vec2& uv) const override;
   PreviewSurface preview() const override;
-  const SubsurfaceBody* subsurface() const override { return &body_; }
+  const SubsurfaceBody* subsurface() const override { return this; }
+  SubsurfaceMedium mediumAt(const Vec2& uv) const override;
+  const Material& exitLobe() const override { return exit_lobe_; }
 
   // E_c(wo): the part of light from wo that the coat reflects.
   float coatAlbedo(const Vec3& wo) const { return coat_albedo_.albedo(std::abs(wo.z())); }
@@ -103,8 +108,7 @@ class SubsurfaceMaterial final : public Material {
   GgxDistribution lobe_1_, lobe_2_;
   DirectionalAlbedo coat_albedo_;
   SubsurfaceExitLobe exit_lobe_;
-  SubsurfaceMedium medium_;
-  SubsurfaceBody body_;
+  SubsurfaceMedium medium_;  // without a texture
 };
 
 }  // namespace orator::render

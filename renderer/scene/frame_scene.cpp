@@ -90,6 +90,8 @@ void FrameScene::refineSubdivisionSurfaces(const SceneDescription& scene) {
     mesh.material = surface.material;
     mesh.deforming = true;
     mesh.indices = refiner.triangleIndices();
+    mesh.uvs = refiner.refinedUvs();
+    mesh.uv_indices = refiner.triangleUvIndices();
     refiner.evaluate(surface.control_positions, mesh.positions, mesh.normals);
     if (!surface.control_positions_close.empty())
       refiner.evaluate(surface.control_positions_close, mesh.positions_close, mesh.normals_close);

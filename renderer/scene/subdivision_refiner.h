@@ -35,14 +35,24 @@ class SubdivisionRefiner {
   // Two triangles per refined quad (a fan for other polygons at level 0).
   const std::vector<std::uint32_t>& triangleIndices() const { return triangles_; }
 
+  // The surface's texture coordinates at the finest level (face-varying, so seams stay seams),
+  // at their limit, and for each corner of triangleIndices() the index of its uv; both empty
+  // when the surface has none. They depend on the topology alone: computed once.
+  const std::vector<Vec2>& refinedUvs() const { return uvs_; }
+  const std::vector<std::uint32_t>& triangleUvIndices() const { return triangle_uvs_; }
+
   // Limit positions and unit normals of the refined vertices for these control positions.
   void evaluate(const std::vector<Vec3>& control, std::vector<Vec3>& positions, std::vector<Vec3>& normals) const;
 
  private:
+  void refineUvs(const SubdivisionSurface& surface);
+
   std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> refiner_;
   std::unique_ptr<const OpenSubdiv::Far::StencilTableReal<float>> stencils_;
   size_t control_count_ = 0, refined_count_ = 0;
   std::vector<std::uint32_t> triangles_;
+  std::vector<Vec2> uvs_;
+  std::vector<std::uint32_t> triangle_uvs_;
 };
 
 }  // namespace orator::render

@@ -13,5 +13,6 @@ orator_add_test_executable(material_tests
     rough_dielectric_test.cpp
     chandrasekhar_h_test.cpp
     subsurface_material_test.cpp
-  LIBRARIES orator_renderer)
+    image_texture_test.cpp
+  LIBRARIES orator_renderer OpenImageIO::OpenImageIO)
 target_include_directories(material_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -69,7 +69,7 @@ TEST_CASE("Subsurface entry directions are cosine-distributed into the surface w
 TEST_CASE("The subsurface exit lobe samples as its pdf says (chi2) and scatters all it receives",
           "[materials][subsurface][chi2]") {
   const SubsurfaceMaterial material(skin());
-  const Material& exit = *material.subsurface()->exit_lobe;
+  const Material& exit = material.subsurface()->exitLobe();
   const auto failures = chi2MaterialFailures(exit, {Vec3::UnitZ()}, 300);
   CHECK(failures.empty());
   CHECK(integrateScattering(exit, Vec3::UnitZ(), 0, 1) == Approx(1).margin(0.003));
@@ -104,7 +104,7 @@ TEST_CASE("The body's medium follows from albedo and mean free path", "[material
   p.albedo = Color(0.6f, 0.35f, 0.25f);
   p.radius = Color(0.1f, 0.05f, 0.02f);
   const SubsurfaceMaterial material(p);
-  const SubsurfaceMedium& medium = *material.subsurface()->medium;
+  const SubsurfaceMedium medium = material.subsurface()->mediumAt(Vec2(0.3f, 0.6f));
   for (int c = 0; c < 3; ++c) {
     CHECK(medium.extinction[c] == Approx(1 / p.radius[c]));
     CHECK(ChandrasekharH(medium.single_scattering_albedo[c]).sphericalAlbedo() == Approx(p.albedo[c]).margin(1e-4));
