@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "description/color.h"
+#include "materials/image_texture.h"
 #include "materials/material.h"
 #include "materials/shading_frame.h"
 #include "sampling/owen_sobol_batch.h"
@@ -71,6 +72,8 @@ struct SurfacePoint {
   Vec3 shading_normal;    // unit length, on geometric_normal's side
   bool front_face;        // the ray arrives from the outside
   Vec2 uv = Vec2::Zero();  // texture coordinates; zero on a mesh without them
+  // The surface's derivatives along u and v (world space), for normal maps; zero without uvs.
+  Vec3 dpdu = Vec3::Zero(), dpdv = Vec3::Zero();
 };
 
 // Where a walk left a subsurface body, and the lobe through which light leaves there.
@@ -117,13 +120,46 @@ SurfacePoint surfacePoint(const TriangleMesh& mesh, const SurfaceHit& hit, const
   SurfacePoint s;
   if (!mesh.uvs.empty()) {
     const std::uint32_t* uv_corner = mesh.uv_indices.empty() ? corner : &mesh.uv_indices[3 * size_t(hit.primitive)];
-    s.uv = w0 * mesh.uvs[uv_corner[0]] + hit.u * mesh.uvs[uv_corner[1]] + hit.v * mesh.uvs[uv_corner[2]];
+    const Vec2 &t0 = mesh.uvs[uv_corner[0]], &t1 = mesh.uvs[uv_corner[1]], &t2 = mesh.uvs[uv_corner[2]];
+    s.uv = w0 * t0 + hit.u * t1 + hit.v * t2;
+    // Solve [dp1 dp2] = [dpdu dpdv] [duv1 duv2] for the triangle (pbrt-v4 §6.5.3).
+    const Vec2 duv1 = t1 - t0, duv2 = t2 - t0;
+    const float determinant = duv1.x() * duv2.y() - duv1.y() * duv2.x();
+    if (std::abs(determinant) > 1e-12f) {
+      const Vec3 dp1 = p1 - p0, dp2 = p2 - p0;
+      s.dpdu = (duv2.y() * dp1 - duv1.y() * dp2) / determinant;
+      s.dpdv = (duv1.x() * dp2 - duv2.x() * dp1) / determinant;
+      if (mesh.transform) {
+        const RigidTransform t = transformAt(mesh, ray.time);
+        s.dpdu = t.linear() * s.dpdu;
+        s.dpdv = t.linear() * s.dpdv;
+      }
+    }
   }
   s.position = position;
   s.geometric_normal = shading.dot(geometric) < 0 ? Vec3(-geometric) : geometric;
   s.shading_normal = shading.squaredNorm() > 0 ? unitVector(shading) : s.geometric_normal;
   s.front_face = ray.direction.dot(s.geometric_normal) < 0;
   return s;
+}
+
+// The shading normal bent by a tangent-space normal map, in the frame of the surface's uv
+// derivatives made orthonormal about the shading normal; unchanged where the surface has no uvs
+// or where the bent normal would face away from the true surface (it would leak light).
+void bendShadingNormal(const ImageTexture& normal_map, SurfacePoint& surface) {
+  if (surface.dpdu.squaredNorm() == 0) return;
+  const Vec3& n = surface.shading_normal;
+  const Vec3 tangent = surface.dpdu - n * n.dot(surface.dpdu);
+  if (tangent.squaredNorm() < 1e-20f) return;
+  const Vec3 t = tangent.normalized();
+  Vec3 b = n.cross(t);
+  if (b.dot(surface.dpdv) < 0) b = -b;  // a mirrored layout
+  const Color texel = normal_map.lookup(surface.uv);
+  const Vec3 local = 2 * texel - Color::Ones();
+  const Vec3 bent = local.x() * t + local.y() * b + local.z() * n;
+  if (!(bent.squaredNorm() > 0)) return;
+  const Vec3 unit = bent.normalized();
+  if (unit.dot(surface.geometric_normal) > 0.05f) surface.shading_normal = unit;
 }
 
 }  // namespace
@@ -227,6 +263,7 @@ PathSample PathTracer::traceFromFirstHit(const Ray& camera_ray, const SurfaceHit
       const TriangleMesh& mesh = scene_.shadingMeshes()[geometry.index];
       material = description.materials[size_t(mesh.material)].get();
       surface = surfacePoint(mesh, hit, ray);
+      if (const ImageTexture* normal_map = material->normalMap()) bendShadingNormal(*normal_map, surface);
       // Materials take wo.z < 0 as a view from inside (the far side of the shading normal). Where
       // the interpolated normal puts wo on the other side than the true surface does (silhouettes
       // of coarse meshes), the true surface's normal shades instead.
@@ -320,6 +357,7 @@ PathSample PathTracer::traceFromFirstHit(const Ray& camera_ray, const SurfaceHit
       const TriangleMesh& body_mesh = scene_.shadingMeshes()[scene_.geometry(walked->hit.geometry).index];
       walk_exit = WalkExitVertex{surfacePoint(body_mesh, walked->hit, walked->ray), &body.exitLobe()};
       walk_exit->surface.front_face = true;  // the exit lobe sends light outwards
+      if (const ImageTexture* normal_map = material->normalMap()) bendShadingNormal(*normal_map, walk_exit->surface);
       previous_bsdf_pdf = scattered->pdf;
       previous = here;
       if (bounce + 1 >= kRouletteStartDepth) {

@@ -33,6 +33,7 @@ struct MaterialSample {
 };
 
 class Material;
+class ImageTexture;
 
 // A subsurface body's medium, per RGB channel.
 struct SubsurfaceMedium {
@@ -86,6 +87,9 @@ class Material {
     (void)wo;
     return 1;
   }
+  // A tangent-space normal map (RGB = n / 2 + 1/2, tangent +u, bitangent +v) that bends the
+  // shading normal; null for none.
+  virtual const ImageTexture* normalMap() const { return nullptr; }
   // The body that MaterialSample::subsurface samples enter; null for a material without one.
   virtual const SubsurfaceBody* subsurface() const { return nullptr; }
 };

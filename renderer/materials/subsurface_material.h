@@ -42,6 +42,8 @@
 //   specular   w, the coat's reflectance scale in [0, 1] (lower in pores).
 //   albedo_texture  optional: the albedo over the surface (materials/image_texture.h), read
 //              where light enters the body, as Cycles does with no texture blur.
+//   normal_texture  optional: a tangent-space normal map, for the coat and where light enters
+//              and leaves the body.
 #include <memory>
 
 #include "materials/image_texture.h"
@@ -62,6 +64,8 @@ struct SubsurfaceParameters {
   // Where given, the albedo at each texture coordinate, in place of `albedo` (which then only
   // stands for the material in previews).
   std::shared_ptr<const ImageTexture> albedo_texture;
+  // Where given, fine relief (pores, wrinkles) as a tangent-space normal map (Material::normalMap).
+  std::shared_ptr<const ImageTexture> normal_texture;
 };
 
 // Where a walk leaves the body: f(wi) = (1 - E_c(wi)) / (pi (1 - Ē_c)) towards +z, sampled by
@@ -94,6 +98,7 @@ class SubsurfaceMaterial final : public Material, public SubsurfaceBody {
   Color albedoAt(const Vec2& uv) const override;
   PreviewSurface preview() const override;
   const SubsurfaceBody* subsurface() const override { return this; }
+  const ImageTexture* normalMap() const override { return parameters_.normal_texture.get(); }
   SubsurfaceMedium mediumAt(const Vec2& uv) const override;
   const Material& exitLobe() const override { return exit_lobe_; }
 

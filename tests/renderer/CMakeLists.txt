@@ -19,6 +19,7 @@ orator_add_test_executable(renderer_tests
     integrator/white_furnace_test.cpp
     integrator/glass_slab_test.cpp
     integrator/subsurface_walk_test.cpp
+    integrator/normal_map_test.cpp
   LIBRARIES orator_renderer OpenImageIO::OpenImageIO)
 target_include_directories(renderer_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(materials)
