@@ -4,6 +4,9 @@
 #include "materials/diffuse_material.h"
 #include "materials/rough_conductor.h"
 #include "materials/rough_dielectric.h"
+#include "materials/subsurface_material.h"
+
+#include <cmath>
 #include "pipeline/character_geometry.h"
 #include "pipeline/obj_mesh_loader.h"
 #include "template/part_placement.h"
@@ -26,6 +29,18 @@ std::shared_ptr<const render::Material> makeMaterial(const shot::MaterialSpec& s
     case Type::Dielectric:
       return std::make_shared<render::RoughDielectric>(spec.ior, render::GgxDistribution(spec.roughness), spec.tint,
                                                        compensation);
+    case Type::Subsurface: {
+      // The shot gives GGX alpha, the material perceptual roughness (its square root).
+      render::SubsurfaceParameters p;
+      p.albedo = spec.color;
+      p.radius = spec.radius_mm * 0.1f;  // mm to cm
+      p.ior = spec.ior;
+      p.roughness = std::sqrt(spec.roughness);
+      p.roughness_2 = std::sqrt(spec.roughness_2);
+      p.lobe_mix = spec.lobe_mix;
+      p.specular = spec.specular;
+      return std::make_shared<render::SubsurfaceMaterial>(p);
+    }
   }
   return nullptr;
 }

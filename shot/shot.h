@@ -16,7 +16,7 @@
 namespace orator::shot {
 
 struct MaterialSpec {
-  enum class Type { Diffuse, Conductor, Dielectric } type = Type::Diffuse;
+  enum class Type { Diffuse, Conductor, Dielectric, Subsurface } type = Type::Diffuse;
   render::Color color{0.8f, 0.8f, 0.8f};  // diffuse albedo
   float roughness = 0.1f;                 // GGX alpha (conductor, dielectric)
   std::string preset;                     // conductor: gold, silver, copper, aluminium
@@ -25,6 +25,12 @@ struct MaterialSpec {
   render::Color eta{1, 1, 1}, k{0, 0, 0};  // conductor: complex IOR when no preset
   float ior = 1.5f;                        // dielectric
   render::Color tint{1, 1, 1};             // dielectric transmittance tint
+  // subsurface (materials/subsurface_material.h): `color` is the albedo, `ior` and `roughness`
+  // (GGX alpha) the coat's first lobe.
+  render::Color radius_mm{1.30f, 0.95f, 0.67f};  // mean free path per channel
+  float roughness_2 = 0.5f;                      // GGX alpha of the coat's second lobe
+  float lobe_mix = 0.3f;                         // its weight
+  float specular = 1.0f;                         // the coat's reflectance scale
 };
 
 struct ObjectSpec {

@@ -10,7 +10,7 @@ namespace fs = std::filesystem;
 void readMaterial(ShotContext& context, const YAML::Node& node, const std::string& key, MaterialSpec& material) {
   YamlFields& fields = context.fields;
   if (!node.IsMap() || !node["type"]) {
-    fields.report(node, "expected a material with a 'type' (diffuse, conductor or dielectric)", key);
+    fields.report(node, "expected a material with a 'type' (diffuse, conductor, dielectric or subsurface)", key);
     return;
   }
   const auto type = fields.text(node["type"], joinKey(key, "type"));
@@ -56,8 +56,35 @@ void readMaterial(ShotContext& context, const YAML::Node& node, const std::strin
     }
     if (node["tint"])
       if (auto v = fields.color(node["tint"], joinKey(key, "tint"), 1.0)) material.tint = *v;
+  } else if (*type == "subsurface") {
+    material.type = MaterialSpec::Type::Subsurface;
+    material.ior = 1.4f;
+    material.roughness = 0.2f;
+    if (!fields.checkMap(node, key, {"type", "color", "radius_mm", "ior", "roughness", "roughness_2", "lobe_mix", "specular"},
+                         {}))
+      return;
+    roughness();
+    if (node["color"])
+      if (auto v = fields.color(node["color"], joinKey(key, "color"), 1.0)) material.color = *v;
+    if (node["radius_mm"]) {
+      if (auto v = fields.color(node["radius_mm"], joinKey(key, "radius_mm"))) {
+        if (v->minCoeff() <= 0)
+          fields.report(node["radius_mm"], "mean free paths must be positive", joinKey(key, "radius_mm"));
+        else
+          material.radius_mm = *v;
+      }
+    }
+    if (node["ior"])
+      if (auto v = fields.number(node["ior"], joinKey(key, "ior"), 1, 10, true)) material.ior = float(*v);
+    if (node["roughness_2"])
+      if (auto v = fields.number(node["roughness_2"], joinKey(key, "roughness_2"), 0, 1)) material.roughness_2 = float(*v);
+    if (node["lobe_mix"])
+      if (auto v = fields.number(node["lobe_mix"], joinKey(key, "lobe_mix"), 0, 1)) material.lobe_mix = float(*v);
+    if (node["specular"])
+      if (auto v = fields.number(node["specular"], joinKey(key, "specular"), 0, 1)) material.specular = float(*v);
   } else {
-    fields.report(node["type"], "unknown material type '" + *type + "' (expected diffuse, conductor or dielectric)",
+    fields.report(node["type"],
+                  "unknown material type '" + *type + "' (expected diffuse, conductor, dielectric or subsurface)",
                   joinKey(key, "type"));
   }
 }

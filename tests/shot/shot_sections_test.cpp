@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "materials/rough_conductor.h"
+#include "materials/subsurface_material.h"
 #include "pipeline/scene_assembly.h"
 #include "shot/shot.h"
 #include "support/shot_fixture.h"
@@ -119,6 +120,26 @@ TEST_CASE("shot sections: materials by type, with presets checked", "[shot]") {
   requireSingleIssue(issuesOf(fixture.write()), 6, 22, "objects[0].material.type", "unknown material type");
   fixture.set(6, "  - material: {type: dielectric, ior: 1}");
   requireSingleIssue(issuesOf(fixture.write()), 6, 39, "objects[0].material.ior", "no interface");
+}
+
+TEST_CASE("shot sections: a subsurface material in millimetres and GGX alpha", "[shot]") {
+  ShotFixture fixture;
+  fixture.set(6, "  - material: {type: subsurface, color: [0.6, 0.4, 0.3], radius_mm: [2, 1, 0.5], roughness: 0.25}");
+  const Shot shot = readShot(fixture.write());
+  const MaterialSpec& spec = shot.objects[0].material;
+  CHECK(spec.type == MaterialSpec::Type::Subsurface);
+  CHECK(spec.ior == Approx(1.4f));  // skin's, not glass's default
+  const auto materials = assembleScene(shot, std::nullopt).materials;
+  const auto* material = dynamic_cast<const orator::render::SubsurfaceMaterial*>(materials.at(0).get());
+  REQUIRE(material);
+  CHECK(material->parameters().radius.x() == Approx(0.2f));     // cm
+  CHECK(material->parameters().roughness == Approx(0.5f));      // sqrt of alpha 0.25
+  CHECK(material->parameters().albedo.z() == Approx(0.3f));
+
+  fixture.set(6, "  - material: {type: subsurface, radius_mm: [1, 0, 1]}");
+  requireSingleIssue(issuesOf(fixture.write()), 6, 45, "objects[0].material.radius_mm", "must be positive");
+  fixture.set(6, "  - material: {type: subsurface, ior: 0.9}");
+  requireSingleIssue(issuesOf(fixture.write()), 6, 39, "objects[0].material.ior", "out of range");
 }
 
 TEST_CASE("shot sections: render.energy_compensation turns the GGX compensation off", "[shot]") {
