@@ -9,3 +9,7 @@ target_link_libraries(equal_error_benchmark PRIVATE orator_pipeline CLI11::CLI11
 target_compile_definitions(equal_error_benchmark PRIVATE ORATOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The renderer tests' scene builders and the Blender lookup, shared rather than copied.
 target_include_directories(equal_error_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# The procedural character textures (issue 16): build/bench/texture_benchmark --help
+add_executable(texture_benchmark texture_benchmark.cpp)
+target_link_libraries(texture_benchmark PRIVATE orator_pipeline CLI11::CLI11)

@@ -4,6 +4,7 @@
 # rig (the population contact sheet, Fig. 10's snapshots), and makes the dailies.
 add_library(orator_pipeline STATIC
   character.cpp
+  character_textures.cpp
   character_geometry.cpp
   character_pose.cpp
   character_visemes.cpp

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "face/face_file.h"
+#include "face/texture_extraction.h"
 #include "remesh/scan_file_remeshing.h"
 #include "scan/scan_loading.h"
 #include "synthetic/synthetic_face_model.h"
@@ -41,10 +42,19 @@ Eigen::VectorXd designedCoordinates(const FaceSpec& face, const rig::FaceModel& 
   return model.coordinatesFor(design);
 }
 
-// §III-B: the scan remeshed into the template's topology and frame.
-rig::Shape remeshedSkin(const FaceSpec& face) {
+// The scan's colour resampled into the template's UVs at this many texels a side: the size
+// `orator face remesh` writes.
+constexpr int kScanTextureSize = 256;
+
+// §III-B: the scan remeshed into the template's topology and frame, and its texture (§IV-A,
+// texture_extraction.h) through the remeshed skin in the scan's frame.
+void remeshScan(const FaceSpec& face, Character& character) {
   try {
-    return rig::remeshScanFile(face.file, headTemplate()).result.skinInTemplateFrame();
+    const rig::RemeshedScanFile remeshed = rig::remeshScanFile(face.file, headTemplate());
+    character.skin = remeshed.result.skinInTemplateFrame();
+    rig::QuadMesh scannerSkin = headTemplate().skin;
+    scannerSkin.positions = remeshed.result.skin;
+    character.faceTexture = rig::extractSkinTexture(scannerSkin, remeshed.scan, kScanTextureSize).texture;
   } catch (const InputError& e) {
     throw InputError(face.location, e.what(), face.key_path);
   }
@@ -85,7 +95,7 @@ std::optional<Character> resolveCharacter(const shot::Shot& shot, ScanResolution
       if (!rig::isScanFormat(face.file)) {
         issues.push_back({face.location, rig::unknownScanFormatMessage(face.file), face.key_path});
       } else if (scans == ScanResolution::Remesh) {
-        character.skin = remeshedSkin(face);
+        remeshScan(face, character);
         character.faceCoordinates = model.space().coordinates(character.skin);
       }
       break;

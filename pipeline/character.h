@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <optional>
 
+#include "face/texture_image.h"
 #include "shot/shot.h"
 #include "template/head_template.h"
 
@@ -15,6 +16,9 @@ struct Character {
   shot::CharacterSpec spec;
   rig::Shape skin;                  // neutral, in the template's frame (spec.position not applied)
   Eigen::VectorXd faceCoordinates;  // in the default Face Space; 0 for the bare template
+  // The face's own colour in the template's UVs (a remeshed scan's extracted texture), or none:
+  // the shot's skin colour then stands for it (character_textures.h).
+  std::optional<rig::TextureImage> faceTexture;
 };
 
 // How far to take a scanned face: a render remeshes it; `orator validate` only checks that the

@@ -1,6 +1,7 @@
 orator_add_test_executable(pipeline_tests
   SOURCES
     character_test.cpp
+    character_textures_test.cpp
     character_geometry_test.cpp
     character_pose_test.cpp
     character_visemes_test.cpp

@@ -4,6 +4,7 @@
 
 #include "face/face_file.h"
 #include "pipeline/character.h"
+#include "pipeline/character_textures.h"
 #include "support/orator_process.h"
 #include "support/shot_fixture.h"
 #include "support/shot_issues.h"
@@ -97,9 +98,15 @@ TEST_CASE("shot face: a scan is remeshed into the character's skin; a bad scan i
   const orator::rig::HeadTemplate head = orator::rig::makeHeadTemplate();
   CHECK_FALSE(remeshed->skin == head.skin.positions);
   CHECK(remeshed->faceCoordinates == orator::rig::defaultFaceModel().space().coordinates(remeshed->skin));
+  // Its colour comes with it, in the template's UVs, and is what the skin's albedo map starts
+  // from (pipeline/character_textures.h).
+  REQUIRE(remeshed->faceTexture);
+  CHECK(remeshed->faceTexture->width == 256);
+  CHECK(orator::pipeline::skinMapSpecOf(*remeshed).faceTexture->texels == remeshed->faceTexture->texels);
   // Validation checks the scan's file but does not remesh it: the template stands in.
   const auto checked = orator::pipeline::resolveCharacter(shot, orator::pipeline::ScanResolution::CheckFile);
   CHECK(checked->skin == head.skin.positions);
+  CHECK_FALSE(checked->faceTexture);
 
   ShotFixture bad;
   bad.lines.insert(bad.lines.end(), {"character:", "  head: template", "  face: {scan: nowhere.exr}"});

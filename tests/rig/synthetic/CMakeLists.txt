@@ -7,6 +7,8 @@ orator_add_test_executable(rig_synthetic_tests
     scan_synthesis_test.cpp
     scan_ground_truth_test.cpp
     remeshed_population_test.cpp
+    procedural_skin_maps_test.cpp
+    procedural_eye_maps_test.cpp
   LIBRARIES orator_rig_synthetic OpenImageIO::OpenImageIO)
 target_include_directories(rig_synthetic_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 orator_add_test_executable(rig_synthetic_corpus_tests

@@ -113,3 +113,36 @@ TEST_CASE("upper teeth sit above the seam's height, lower teeth below, the tongu
   CHECK(lowerHighest == Approx(seamY - 0.15f).margin(0.05f));
   CHECK(tongueHighest < seamY);
 }
+
+TEST_CASE("eyeball UVs: a polar disc about the optical axis, the iris near its centre, the temple at u > 1/2") {
+  const HeadParts& parts = head().parts;
+  for (const PartMesh* ball : {&parts.leftEyeball, &parts.rightEyeball}) {
+    REQUIRE(ball->uvs.size() == ball->positions.size());
+    for (const Eigen::Vector2f& uv : ball->uvs) {
+      CHECK(uv.minCoeff() >= 0);
+      CHECK(uv.maxCoeff() <= 1);
+    }
+    // θ / π = 2 |uv − centre|: the iris and pupil lie within the iris's polar angle, 0.55.
+    for (std::size_t f = 0; f < ball->faces.size(); ++f) {
+      if (ball->faceGroups[f] == "sclera") continue;
+      for (int v : ball->faces[f])
+        CHECK(2 * (ball->uvs[std::size_t(v)] - Eigen::Vector2f(0.5f, 0.5f)).norm() * 3.14159265f <= 0.5501f);
+    }
+  }
+  // The vertex of either eye farthest towards its temple has u > ½, the one nearest the nose u < ½.
+  auto extreme = [](const PartMesh& ball, float towardsX) {
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < ball.positions.size(); ++i)
+      if (towardsX * ball.positions[i].x() > towardsX * ball.positions[best].x()) best = i;
+    return ball.uvs[best];
+  };
+  CHECK(extreme(parts.leftEyeball, 1).x() > 0.6f);
+  CHECK(extreme(parts.leftEyeball, -1).x() < 0.4f);
+  CHECK(extreme(parts.rightEyeball, -1).x() > 0.6f);
+  CHECK(extreme(parts.rightEyeball, 1).x() < 0.4f);
+  // Up is up on both.
+  std::size_t top = 0;
+  for (std::size_t i = 0; i < parts.leftEyeball.positions.size(); ++i)
+    if (parts.leftEyeball.positions[i].y() > parts.leftEyeball.positions[top].y()) top = i;
+  CHECK(parts.leftEyeball.uvs[top].y() > 0.6f);
+}
