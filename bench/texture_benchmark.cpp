@@ -12,6 +12,7 @@
 
 #include "pipeline/character_textures.h"
 #include "synthetic/procedural_eye_maps.h"
+#include "synthetic/procedural_teeth_map.h"
 
 using namespace orator;
 
@@ -49,12 +50,13 @@ int main(int argc, char** argv) {
   row("skin specular", sizes.skin_scalar, [&](int t) { rig::skinSpecularMap(head, spec, sizes.skin_scalar, t); });
   row("iris", sizes.eye, [&](int) { rig::irisMap(character.spec.iris_color, sizes.eye); });
   row("sclera", sizes.eye, [&](int) { rig::scleraMap(sizes.eye); });
+  row("teeth", sizes.teeth, [&](int) { rig::teethMap(sizes.teeth, sizes.teeth / 4); });
 
   pipeline::CharacterTextureFiles files;
-  const double writing = seconds([&] { files = pipeline::characterTextures(character, out, sizes); });
+  const double writing = seconds([&] { files = pipeline::characterTextures(character, out, sizes, threads); });
   std::printf("characterTextures (made or reused, written): %.2f s\n", writing);
-  for (const auto& path :
-       {files.skin_albedo, files.skin_roughness, files.skin_specular, files.skin_normal, files.iris, files.sclera})
+  for (const auto& path : {files.skin_albedo, files.skin_roughness, files.skin_specular, files.skin_normal, files.iris,
+                           files.sclera, files.teeth})
     std::printf("  %s  %.2f MiB\n", path.string().c_str(), double(std::filesystem::file_size(path)) / (1 << 20));
   return 0;
 }

@@ -14,6 +14,7 @@
 #include "io/atomic_output_path.h"
 #include "pipeline/rig_model_cache.h"
 #include "synthetic/procedural_eye_maps.h"
+#include "synthetic/procedural_teeth_map.h"
 
 namespace orator::pipeline {
 namespace {
@@ -126,7 +127,7 @@ rig::SkinMapSpec skinMapSpecOf(const Character& character) {
 }
 
 CharacterTextureFiles characterTextures(const Character& character, const std::filesystem::path& folder,
-                                        const CharacterTextureSizes& sizes) {
+                                        const CharacterTextureSizes& sizes, int threads) {
   ensureFolder(folder);
   const rig::HeadTemplate& head = headTemplate();
   const rig::SkinMapSpec skin = skinMapSpecOf(character);
@@ -140,17 +141,19 @@ CharacterTextureFiles characterTextures(const Character& character, const std::f
   };
   Fingerprint key = skinKey("skin_albedo", sizes.skin);
   files.skin_albedo = cachedMap(folder, "skin_albedo", addColors(key, skin),
-                                [&] { return rig::skinAlbedoMap(head, skin, sizes.skin); });
+                                [&] { return rig::skinAlbedoMap(head, skin, sizes.skin, threads); });
   files.skin_roughness = cachedMap(folder, "skin_roughness", skinKey("skin_roughness", sizes.skin_scalar),
-                                   [&] { return rig::skinRoughnessMap(head, skin, sizes.skin_scalar); });
+                                   [&] { return rig::skinRoughnessMap(head, skin, sizes.skin_scalar, threads); });
   files.skin_specular = cachedMap(folder, "skin_specular", skinKey("skin_specular", sizes.skin_scalar),
-                                  [&] { return rig::skinSpecularMap(head, skin, sizes.skin_scalar); });
+                                  [&] { return rig::skinSpecularMap(head, skin, sizes.skin_scalar, threads); });
   files.skin_normal = cachedMap(folder, "skin_normal", skinKey("skin_normal", sizes.skin),
-                                [&] { return rig::skinNormalMap(head, skin, sizes.skin); });
+                                [&] { return rig::skinNormalMap(head, skin, sizes.skin, threads); });
   key = fingerprintOf("iris", sizes.eye);
   files.iris = cachedMap(folder, "iris", key.add(iris), [&] { return rig::irisMap(iris, sizes.eye); });
   key = fingerprintOf("sclera", sizes.eye);
   files.sclera = cachedMap(folder, "sclera", key, [&] { return rig::scleraMap(sizes.eye); });
+  key = fingerprintOf("teeth", sizes.teeth);
+  files.teeth = cachedMap(folder, "teeth", key, [&] { return rig::teethMap(sizes.teeth, sizes.teeth / 4); });
   return files;
 }
 

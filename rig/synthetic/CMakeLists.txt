@@ -25,6 +25,7 @@ orator_rig_stage(synthetic
     skin_texel_atlas.cpp
     procedural_skin_maps.cpp
     procedural_eye_maps.cpp
+    procedural_teeth_map.cpp
   PUBLIC orator_rig_animation orator_rig_visemes orator_rig_remesh orator_rig_face orator_rig_scan orator_rig_speech orator_rig_template
          orator_rig_math orator_io
   PRIVATE yaml-cpp fmt::fmt TBB::tbb

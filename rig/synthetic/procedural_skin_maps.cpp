@@ -35,6 +35,19 @@ struct VertexMasks {
   std::vector<float> poreless;    // lips, lids, the cavities
 };
 
+// Region labels change from one face to the next; real skin's zones fade over centimetres.
+// Each pass averages a vertex with its quads' other corners.
+void smoothOverSkin(const QuadMesh& skin, std::vector<float>& mask, int passes) {
+  for (int pass = 0; pass < passes; ++pass) {
+    std::vector<float> sum(mask.size(), 0.f);
+    std::vector<int> count(mask.size(), 0);
+    for (const auto& face : skin.faces)
+      for (int v : face)
+        for (int u : face) sum[std::size_t(v)] += mask[std::size_t(u)], ++count[std::size_t(v)];
+    for (std::size_t v = 0; v < mask.size(); ++v) mask[v] = sum[v] / float(count[v]);
+  }
+}
+
 float gaussian(float distance, float sigma) { return std::exp(-0.5f * distance * distance / (sigma * sigma)); }
 
 VertexMasks vertexMasks(const HeadTemplate& head) {
@@ -83,6 +96,7 @@ VertexMasks vertexMasks(const HeadTemplate& head) {
                           0.7f * (w(v, SkinRegion::eyelid_upper) + w(v, SkinRegion::eyelid_lower)) +
                           0.5f * w(v, SkinRegion::ears));
   }
+  for (auto* mask : {&m.tzone, &m.beard, &m.largePores}) smoothOverSkin(skin, *mask, 4);
   return m;
 }
 
@@ -163,7 +177,7 @@ class SkinField {
     };
     Eigen::Vector3f c = spec_.skinColor;
     // The vermilion: blood close under a thin, unpigmented epidermis.
-    c = c.cwiseProduct(tint(Eigen::Vector3f(1.0f, 0.62f, 0.68f), s.vermilion));
+    c = c.cwiseProduct(tint(Eigen::Vector3f(0.80f, 0.42f, 0.48f), s.vermilion));
     c = c.cwiseProduct(tint(Eigen::Vector3f(1.05f, 0.93f, 0.95f), s.flush * (1 - s.vermilion)));
     c = c.cwiseProduct(tint(Eigen::Vector3f(0.94f, 0.92f, 0.97f), s.underEye));
     c = c.cwiseProduct(tint(Eigen::Vector3f(0.86f, 0.88f, 0.95f), spec_.beardShadow * s.beard));
@@ -175,7 +189,7 @@ class SkinField {
     const float redness = noise_.fractal(1.1f * s.position + Eigen::Vector3f(51, 13, 7), 3);
     const Eigen::Vector3f variation =
         (1 + 0.07f * blotch) * Eigen::Vector3f(1 + 0.05f * redness, 1 - 0.015f * redness, 1 - 0.02f * redness);
-    const Eigen::Vector3f c = baseColor(s).cwiseProduct(variation) * (1 - 0.25f * pore);
+    const Eigen::Vector3f c = baseColor(s).cwiseProduct(variation) * (1 - 0.15f * pore);
     return c.cwiseMax(0.02f).cwiseMin(0.9f);
   }
 

@@ -51,13 +51,22 @@ struct Arch {
   Eigen::Vector3f outward(float psi) const { return tangent(psi).cross(Eigen::Vector3f::UnitY()).normalized(); }
 };
 
+// A tooth's texture coordinates (docs/head-template.md, "UVs"): u across the arch, one
+// sixteenth per tooth from the character's right molar (0) to the left one (1); v from the
+// gum line (0) to the biting edge (1).
+struct ToothUvs {
+  float slotStart = 0, slotEnd = 0;  // u at the box's −along and +along faces
+  bool upper = true;                 // the gum line is the box's top
+};
+
 void addBox(PartMesh& mesh, const std::string& group, const Eigen::Vector3f& centre, const Eigen::Vector3f& along,
-            const Eigen::Vector3f& out, const Eigen::Vector3f& size) {
+            const Eigen::Vector3f& out, const Eigen::Vector3f& size, const ToothUvs* uvs = nullptr) {
   const Eigen::Vector3f up = Eigen::Vector3f::UnitY();
   const int first = int(mesh.positions.size());
   for (int k = 0; k < 8; ++k) {
     const float a = (k & 1) ? 0.5f : -0.5f, o = (k & 2) ? 0.5f : -0.5f, u = (k & 4) ? 0.5f : -0.5f;
     mesh.positions.push_back(centre + a * size.x() * along + o * size.y() * out + u * size.z() * up);
+    if (uvs) mesh.uvs.emplace_back(a < 0 ? uvs->slotStart : uvs->slotEnd, (u > 0) == uvs->upper ? 0.f : 1.f);
   }
   // Each face lists its corners counter-clockwise seen from outside for a right-handed frame
   // (along, out, up); the mirrored half flips them.
@@ -93,8 +102,11 @@ PartMesh teeth(const std::string& name, const Arch& arch, const ToothSize* sizes
       }
       // FDI: quadrant 1 upper right, 2 upper left, 3 lower left, 4 lower right.
       const int quadrant = upper ? (side < 0 ? 1 : 2) : (side > 0 ? 3 : 4);
+      // Along points away from the midline on both sides.
+      const ToothUvs uvs = side > 0 ? ToothUvs{float(8 + t) / 16, float(9 + t) / 16, upper}
+                                    : ToothUvs{float(8 - t) / 16, float(7 - t) / 16, upper};
       addBox(mesh, "tooth_" + std::to_string(quadrant * 10 + t + 1), centre, along * 0.94f, out,
-             {size.width, size.thickness, size.height});
+             {size.width, size.thickness, size.height}, &uvs);
     }
   }
   return mesh;

@@ -15,7 +15,7 @@ using orator::test::TempFolder;
 
 namespace {
 
-const CharacterTextureSizes kSmall{128, 64, 64};
+const CharacterTextureSizes kSmall{128, 64, 64, 64};
 
 Character defaultCharacter() {
   Character character;
@@ -43,7 +43,7 @@ TextureInfo readInfo(const std::filesystem::path& path) {
 
 }  // namespace
 
-TEST_CASE("character textures: six tiled, MIP-mapped half-float EXRs in the folder", "[textures]") {
+TEST_CASE("character textures: seven tiled, MIP-mapped half-float EXRs in the folder", "[textures]") {
   TempFolder folder;
   const CharacterTextureFiles files = characterTextures(defaultCharacter(), folder / "cache", kSmall);
   for (const auto& [path, size, channels] : {std::tuple{files.skin_albedo, 128, 3},
@@ -65,7 +65,7 @@ TEST_CASE("character textures: six tiled, MIP-mapped half-float EXRs in the fold
   // No temporaries are left behind.
   int entries = 0;
   for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder / "cache")) ++entries;
-  CHECK(entries == 6);
+  CHECK(entries == 7);
 }
 
 TEST_CASE("character textures: files are reused for the same inputs, new ones made for others", "[textures]") {
@@ -84,6 +84,7 @@ TEST_CASE("character textures: files are reused for the same inputs, new ones ma
   CHECK(other.iris != first.iris);
   CHECK(other.skin_normal == first.skin_normal);  // the relief is not the colour's
   CHECK(other.sclera == first.sclera);
+  CHECK(other.teeth == first.teeth);
 
   // A face's own texture is an input too, and drives the albedo.
   Character scanned = defaultCharacter();

@@ -9,6 +9,7 @@ orator_add_test_executable(rig_synthetic_tests
     remeshed_population_test.cpp
     procedural_skin_maps_test.cpp
     procedural_eye_maps_test.cpp
+    procedural_teeth_map_test.cpp
   LIBRARIES orator_rig_synthetic OpenImageIO::OpenImageIO)
 target_include_directories(rig_synthetic_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 orator_add_test_executable(rig_synthetic_corpus_tests

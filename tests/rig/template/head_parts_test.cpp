@@ -146,3 +146,24 @@ TEST_CASE("eyeball UVs: a polar disc about the optical axis, the iris near its c
     if (parts.leftEyeball.positions[i].y() > parts.leftEyeball.positions[top].y()) top = i;
   CHECK(parts.leftEyeball.uvs[top].y() > 0.6f);
 }
+
+TEST_CASE("teeth UVs: a sixteenth of u per tooth from the right molar to the left, v from the gum line") {
+  const HeadParts& parts = head().parts;
+  for (const PartMesh* teeth : {&parts.upperTeeth, &parts.lowerTeeth}) {
+    REQUIRE(teeth->uvs.size() == teeth->positions.size());
+    const bool upper = teeth == &parts.upperTeeth;
+    for (std::size_t i = 0; i < teeth->positions.size(); ++i) {
+      const Eigen::Vector2f uv = teeth->uvs[i];
+      CHECK(uv.minCoeff() >= 0);
+      CHECK(uv.maxCoeff() <= 1);
+      // Left (+X) of the midline, u ≥ ½; the central incisors meet at u = ½.
+      CHECK(teeth->positions[i].x() * (uv.x() - 0.5f) >= 0);
+    }
+    // The gum line is up for the upper teeth, down for the lower: the highest vertex of an upper
+    // tooth has v = 0.
+    std::size_t top = 0;
+    for (std::size_t i = 0; i < teeth->positions.size(); ++i)
+      if (teeth->positions[i].y() > teeth->positions[top].y()) top = i;
+    CHECK(teeth->uvs[top].y() == (upper ? 0.f : 1.f));
+  }
+}
