@@ -5,6 +5,7 @@
 #include "face/face_model.h"
 #include "pipeline/character.h"
 #include "pipeline/character_materials.h"
+#include "scene/closed_mesh.h"
 
 namespace orator::pipeline {
 namespace {
@@ -12,7 +13,7 @@ namespace {
 // A part's faces, fan-triangulated, split by material group, with area-weighted smooth normals
 // so that an eyeball reads round.
 void addPart(const rig::PartMesh& part, const shot::CharacterSpec& spec, render::SceneDescription& scene, bool cornea,
-             bool moves) {
+             bool moves, const CharacterTextureFiles* textures) {
   std::map<std::string, render::TriangleMesh> by_group;
   for (size_t f = 0; f < part.faces.size(); ++f) {
     const std::string group = cornea ? "cornea" : (f < part.faceGroups.size() ? part.faceGroups[f] : part.name);
@@ -31,7 +32,10 @@ void addPart(const rig::PartMesh& part, const shot::CharacterSpec& spec, render:
     mesh.deforming = moves;
     mesh.material = int(scene.materials.size());
     mesh.casts_shadows = !cornea;
-    scene.materials.push_back(partMaterial(group, spec));
+    // The gums, the mouth's lining and each piece of an eyeball are open: their subsurface
+    // materials scatter at the surface (TriangleMesh::encloses_volume); teeth and tongue are closed.
+    mesh.encloses_volume = render::isClosedMesh(mesh.indices);
+    scene.materials.push_back(partMaterial(group, spec, textures));
     scene.meshes.push_back(std::move(mesh));
   }
 }
@@ -51,7 +55,7 @@ std::vector<render::Vec3> areaWeightedNormals(const std::vector<render::Vec3>& p
 }
 
 void addHeadGeometry(const rig::Shape& shape, const rig::HeadParts& parts, const shot::CharacterSpec& spec,
-                     render::SceneDescription& scene, bool animated) {
+                     render::SceneDescription& scene, bool animated, const CharacterTextureFiles* textures) {
   const rig::HeadTemplate& head = headTemplate();
   render::SubdivisionSurface skin;
   skin.name = "skin";
@@ -64,16 +68,16 @@ void addHeadGeometry(const rig::Shape& shape, const rig::HeadParts& parts, const
   skin.uvs = head.skin.uvs;
   for (const auto& corners : head.skin.faceUvs) skin.uv_indices.insert(skin.uv_indices.end(), corners.begin(), corners.end());
   skin.material = int(scene.materials.size());
-  scene.materials.push_back(skinMaterial(spec));
+  scene.materials.push_back(skinMaterial(spec, textures));
   scene.subdivision_surfaces.push_back(std::move(skin));
 
   // The lower jaw's parts move with the performance (character_pose.h): refit, not static.
   for (const rig::PartMesh* part : {&parts.leftEyeball, &parts.rightEyeball, &parts.upperGum, &parts.lowerGum,
                                     &parts.upperTeeth, &parts.lowerTeeth, &parts.tongue})
     addPart(*part, spec, scene, false,
-            animated && (part == &parts.lowerGum || part == &parts.lowerTeeth || part == &parts.tongue));
+            animated && (part == &parts.lowerGum || part == &parts.lowerTeeth || part == &parts.tongue), textures);
   for (const rig::PartMesh* cornea : {&parts.leftCornea, &parts.rightCornea})
-    addPart(*cornea, spec, scene, true, false);
+    addPart(*cornea, spec, scene, true, false, textures);
 }
 
 }  // namespace orator::pipeline

@@ -7,7 +7,9 @@
 #include "materials/subsurface_material.h"
 
 #include <cmath>
+
 #include "pipeline/character_geometry.h"
+#include "pipeline/character_textures.h"
 #include "pipeline/obj_mesh_loader.h"
 #include "template/part_placement.h"
 
@@ -87,9 +89,10 @@ render::SceneDescription assembleScene(const shot::Shot& shot, const std::option
   if (character) {
     // The bare template keeps its own parts; a face of its own has them placed on it (§IV-B).
     const bool ownFace = character->spec.face.has_value();
+    const CharacterTextureFiles textures = characterTextures(*character);
     addHeadGeometry(character->skin,
                     ownFace ? rig::placePartsOnSkin(headTemplate(), character->skin) : headTemplate().parts,
-                    character->spec, scene);
+                    character->spec, scene, false, &textures);
   }
   if (shot.environment) {
     const shot::EnvironmentSpec& spec = *shot.environment;

@@ -12,6 +12,7 @@ add_library(orator_renderer STATIC
   scene/embree_scene.cpp
   scene/subdivision_refiner.cpp
   scene/frame_scene.cpp
+  scene/closed_mesh.cpp
   sampling/owen_sobol_batch.cpp
   sampling/piecewise_constant.cpp
   lights/environment_map.cpp

@@ -48,6 +48,11 @@ struct TriangleMesh {
   // no light onto what it covers), but otherwise a unidirectional path tracer leaves what lies
   // behind it in its shadow, lit only by rare caustic paths.
   bool casts_shadows = true;
+  // False for an open sheet with no inside (the mouth's lining, a single-sided shell): a
+  // subsurface material there scatters at the surface, light leaving where it entered through
+  // the material's exit lobe with its albedo (the flat, thick limit), since a random walk would
+  // leave through the sheet's back. scene/closed_mesh.h tells whether a mesh is closed.
+  bool encloses_volume = true;
 };
 
 // A Catmull-Clark subdivision surface (OpenSubdiv), refined uniformly to `level` and rendered
@@ -68,6 +73,7 @@ struct SubdivisionSurface {
   std::vector<int> uv_indices;
   int level = 2;
   int material = 0;
+  bool encloses_volume = true;  // as TriangleMesh's; a head's skin, open only at its eyes, mouth and neck, does
 };
 
 // Pinhole or thin-lens camera described as a film camera is: a lens of `focal_length_mm` in

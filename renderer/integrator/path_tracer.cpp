@@ -345,19 +345,31 @@ PathSample PathTracer::traceFromFirstHit(const Ray& camera_ray, const SurfaceHit
       // Into the body: walk it, and scatter next from where the walk leaves (its exit lobe
       // counts as the diffuse bounce).
       if (bounce + 1 >= settings_.depths.total) break;
-      const Vec3 into = frame.toWorld(scattered->wi);
-      const Vec3 inward_normal = surface.front_face ? Vec3(-surface.geometric_normal) : surface.geometric_normal;
-      if (into.dot(inward_normal) <= 0) break;  // the shading normal's side disagrees (see NEE)
       const SubsurfaceBody& body = *material->subsurface();
-      const auto walked = walkSubsurface(scene_.bvh(), hit.geometry, surface.position, inward_normal, unitVector(into),
-                                         ray.time, body.mediumAt(surface.uv), {settings_.seed, sampler.key(), std::uint32_t(bounce)},
-                                         rays);
-      if (!walked) break;
-      throughput = throughput.cwiseProduct(scattered->weight).cwiseProduct(walked->weight);
-      const TriangleMesh& body_mesh = scene_.shadingMeshes()[scene_.geometry(walked->hit.geometry).index];
-      walk_exit = WalkExitVertex{surfacePoint(body_mesh, walked->hit, walked->ray), &body.exitLobe()};
-      walk_exit->surface.front_face = true;  // the exit lobe sends light outwards
-      if (const ImageTexture* normal_map = material->normalMap()) bendShadingNormal(*normal_map, walk_exit->surface);
+      const TriangleMesh& entered = scene_.shadingMeshes()[scene_.geometry(hit.geometry).index];
+      if (!entered.encloses_volume) {
+        // An open sheet: light leaves where it entered, on the viewer's side, with the albedo.
+        throughput = throughput.cwiseProduct(scattered->weight).cwiseProduct(material->albedoAt(surface.uv));
+        walk_exit = WalkExitVertex{surface, &body.exitLobe()};
+        if (!surface.front_face) {
+          walk_exit->surface.geometric_normal = -surface.geometric_normal;
+          walk_exit->surface.shading_normal = -surface.shading_normal;
+          walk_exit->surface.front_face = true;
+        }
+      } else {
+        const Vec3 into = frame.toWorld(scattered->wi);
+        const Vec3 inward_normal = surface.front_face ? Vec3(-surface.geometric_normal) : surface.geometric_normal;
+        if (into.dot(inward_normal) <= 0) break;  // the shading normal's side disagrees (see NEE)
+        const auto walked = walkSubsurface(scene_.bvh(), hit.geometry, surface.position, inward_normal,
+                                           unitVector(into), ray.time, body.mediumAt(surface.uv),
+                                           {settings_.seed, sampler.key(), std::uint32_t(bounce)}, rays);
+        if (!walked) break;
+        throughput = throughput.cwiseProduct(scattered->weight).cwiseProduct(walked->weight);
+        const TriangleMesh& body_mesh = scene_.shadingMeshes()[scene_.geometry(walked->hit.geometry).index];
+        walk_exit = WalkExitVertex{surfacePoint(body_mesh, walked->hit, walked->ray), &body.exitLobe()};
+        walk_exit->surface.front_face = true;  // the exit lobe sends light outwards
+        if (const ImageTexture* normal_map = material->normalMap()) bendShadingNormal(*normal_map, walk_exit->surface);
+      }
       previous_bsdf_pdf = scattered->pdf;
       previous = here;
       if (bounce + 1 >= kRouletteStartDepth) {

@@ -88,6 +88,7 @@ void FrameScene::refineSubdivisionSurfaces(const SceneDescription& scene) {
     TriangleMesh& mesh = meshes_[first + s];
     mesh.name = surface.name;
     mesh.material = surface.material;
+    mesh.encloses_volume = surface.encloses_volume;
     mesh.deforming = true;
     mesh.indices = refiner.triangleIndices();
     mesh.uvs = refiner.refinedUvs();

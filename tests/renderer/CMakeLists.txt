@@ -15,6 +15,7 @@ orator_add_test_executable(renderer_tests
     scene/frame_scene_test.cpp
     scene/camera_rays_test.cpp
     scene/embree_scene_test.cpp
+    scene/closed_mesh_test.cpp
     integrator/path_tracer_test.cpp
     integrator/white_furnace_test.cpp
     integrator/glass_slab_test.cpp
