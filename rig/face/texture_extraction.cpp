@@ -1,5 +1,7 @@
 #include "face/texture_extraction.h"
 
+#include "template/uv_triangle_raster.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -52,36 +54,22 @@ ExtractedTexture extractSkinTexture(const QuadMesh& skin, const CylindricalScan&
 
   for (std::size_t f = 0; f < skin.faces.size(); ++f)
     for (const std::array<int, 3> corners : {std::array<int, 3>{0, 1, 2}, std::array<int, 3>{0, 2, 3}}) {
-      std::array<Eigen::Vector2f, 3> uv;  // in texel units
+      std::array<Eigen::Vector2f, 3> uv;
       std::array<Eigen::Vector3f, 3> p;
       for (int k = 0; k < 3; ++k) {
-        const Eigen::Vector2f t = skin.uvs[std::size_t(skin.faceUvs[f][std::size_t(corners[k])])];
-        uv[k] = {t.x() * float(size), (1 - t.y()) * float(size)};
-        p[k] = skin.positions[std::size_t(skin.faces[f][std::size_t(corners[k])])];
+        uv[std::size_t(k)] = skin.uvs[std::size_t(skin.faceUvs[f][std::size_t(corners[std::size_t(k)])])];
+        p[std::size_t(k)] = skin.positions[std::size_t(skin.faces[f][std::size_t(corners[std::size_t(k)])])];
       }
-      const float area = (uv[1] - uv[0]).x() * (uv[2] - uv[0]).y() - (uv[1] - uv[0]).y() * (uv[2] - uv[0]).x();
-      if (std::abs(area) < 1e-12f) continue;
-      const int c0 = std::max(0, int(std::floor(std::min({uv[0].x(), uv[1].x(), uv[2].x()})))),
-                c1 = std::min(size - 1, int(std::ceil(std::max({uv[0].x(), uv[1].x(), uv[2].x()})))),
-                r0 = std::max(0, int(std::floor(std::min({uv[0].y(), uv[1].y(), uv[2].y()})))),
-                r1 = std::min(size - 1, int(std::ceil(std::max({uv[0].y(), uv[1].y(), uv[2].y()}))));
-      for (int r = r0; r <= r1; ++r)
-        for (int c = c0; c <= c1; ++c) {
-          const Eigen::Vector2f q(float(c) + 0.5f, float(r) + 0.5f);
-          const auto edge = [&](int a, int b) {
-            return ((uv[b] - uv[a]).x() * (q - uv[a]).y() - (uv[b] - uv[a]).y() * (q - uv[a]).x()) / area;
-          };
-          const float w0 = edge(1, 2), w1 = edge(2, 0), w2 = edge(0, 1);
-          if (w0 < 0 || w1 < 0 || w2 < 0) continue;
-          const Eigen::Vector3f point = w0 * p[0] + w1 * p[1] + w2 * p[2];
-          const std::size_t i = std::size_t(r) * std::size_t(size) + std::size_t(c);
-          if (const auto color = scan.interpolatedColor(std::atan2(point.x(), point.z()), point.y())) {
-            texture.texels[i] = *color;
-            state[i] = TexelState::seen;
-          } else if (state[i] == TexelState::outsideCharts) {
-            state[i] = TexelState::unseen;
-          }
+      forEachTexelInUvTriangle(uv, size, size, [&](int r, int c, const Eigen::Vector3f& w) {
+        const Eigen::Vector3f point = w[0] * p[0] + w[1] * p[1] + w[2] * p[2];
+        const std::size_t i = std::size_t(r) * std::size_t(size) + std::size_t(c);
+        if (const auto color = scan.interpolatedColor(std::atan2(point.x(), point.z()), point.y())) {
+          texture.texels[i] = *color;
+          state[i] = TexelState::seen;
+        } else if (state[i] == TexelState::outsideCharts) {
+          state[i] = TexelState::unseen;
         }
+      });
     }
   const auto seen = std::count(state.begin(), state.end(), TexelState::seen);
   const auto unseen = std::count(state.begin(), state.end(), TexelState::unseen);

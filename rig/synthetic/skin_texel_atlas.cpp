@@ -1,5 +1,7 @@
 #include "synthetic/skin_texel_atlas.h"
 
+#include "template/uv_triangle_raster.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -48,29 +50,13 @@ SkinTexelAtlas makeSkinTexelAtlas(const QuadMesh& skin, int width, int height) {
       const std::array<int, 3> corners = half == 0 ? std::array<int, 3>{0, 1, 2} : std::array<int, 3>{0, 2, 3};
       const int triangle = int(atlas.triangles.size());
       atlas.triangles.push_back(frameOf(skin, f, corners));
-      std::array<Eigen::Vector2f, 3> uv;  // in texel units, y down
-      for (std::size_t k = 0; k < 3; ++k) {
-        const Eigen::Vector2f t = skin.uvs[std::size_t(skin.faceUvs[f][std::size_t(corners[k])])];
-        uv[k] = {t.x() * float(width), (1 - t.y()) * float(height)};
-      }
-      const float area = (uv[1] - uv[0]).x() * (uv[2] - uv[0]).y() - (uv[1] - uv[0]).y() * (uv[2] - uv[0]).x();
-      if (std::abs(area) < 1e-12f) continue;
-      const int c0 = std::max(0, int(std::floor(std::min({uv[0].x(), uv[1].x(), uv[2].x()})))),
-                c1 = std::min(width - 1, int(std::ceil(std::max({uv[0].x(), uv[1].x(), uv[2].x()})))),
-                r0 = std::max(0, int(std::floor(std::min({uv[0].y(), uv[1].y(), uv[2].y()})))),
-                r1 = std::min(height - 1, int(std::ceil(std::max({uv[0].y(), uv[1].y(), uv[2].y()}))));
-      for (int r = r0; r <= r1; ++r)
-        for (int c = c0; c <= c1; ++c) {
-          const Eigen::Vector2f q(float(c) + 0.5f, float(r) + 0.5f);
-          const auto edge = [&](std::size_t a, std::size_t b) {
-            return ((uv[b] - uv[a]).x() * (q - uv[a]).y() - (uv[b] - uv[a]).y() * (q - uv[a]).x()) / area;
-          };
-          const float w0 = edge(1, 2), w1 = edge(2, 0), w2 = edge(0, 1);
-          if (w0 < 0 || w1 < 0 || w2 < 0) continue;
-          SkinTexel& texel = atlas.texels[std::size_t(r) * std::size_t(width) + std::size_t(c)];
-          if (texel.inChart) continue;  // shared edges: the first triangle keeps the texel
-          texel = {triangle, {w0, w1, w2}, true};
-        }
+      std::array<Eigen::Vector2f, 3> uv;
+      for (std::size_t k = 0; k < 3; ++k) uv[k] = skin.uvs[std::size_t(skin.faceUvs[f][std::size_t(corners[k])])];
+      forEachTexelInUvTriangle(uv, width, height, [&](int r, int c, const Eigen::Vector3f& w) {
+        SkinTexel& texel = atlas.texels[std::size_t(r) * std::size_t(width) + std::size_t(c)];
+        if (texel.inChart) return;  // shared edges: the first triangle keeps the texel
+        texel = {triangle, w, true};
+      });
     }
 
   std::deque<std::size_t> frontier;
