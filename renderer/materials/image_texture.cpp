@@ -40,18 +40,25 @@ ImageTexture::~ImageTexture() = default;
 
 Color ImageTexture::lookup(const Vec2& uv, float width) const {
   OIIO::TextureSystem& system = textureSystem();
-  OIIO::TextureOpt options;
-  options.swrap = OIIO::TextureOpt::WrapPeriodic;
-  options.twrap = OIIO::TextureOpt::WrapClamp;
-  // Bilinear within a MIP level, trilinear across: OIIO's default "smart bicubic" is a B-spline
-  // that softens even the finest level (it does not pass through the texels).
-  options.interpmode = OIIO::TextureOpt::InterpBilinear;
-  options.mipmode = OIIO::TextureOpt::MipModeTrilinear;
+  // The thread's own tile-cache state, fetched once per thread rather than on every lookup
+  // (OIIO's advice for renderers; it measured no faster here, 2026-12-25).
+  thread_local OIIO::TextureSystem::Perthread* const thread_info = system.get_perthread_info();
+  static const OIIO::TextureOpt options = [] {
+    OIIO::TextureOpt o;
+    o.swrap = OIIO::TextureOpt::WrapPeriodic;
+    o.twrap = OIIO::TextureOpt::WrapClamp;
+    // Bilinear within a MIP level, trilinear across: OIIO's default "smart bicubic" is a
+    // B-spline that softens even the finest level (it does not pass through the texels).
+    o.interpmode = OIIO::TextureOpt::InterpBilinear;
+    o.mipmode = OIIO::TextureOpt::MipModeTrilinear;
+    return o;
+  }();
+  OIIO::TextureOpt lookup_options = options;  // texture() takes it by non-const reference
   float rgb[3] = {0, 0, 0};
   const int channels = channels_ >= 3 ? 3 : 1;
   // OIIO's t runs down the image; ours runs up.
-  system.texture(static_cast<OIIO::TextureSystem::TextureHandle*>(handle_), nullptr, options, uv.x(), 1 - uv.y(),
-                 width, 0, 0, width, channels, rgb);
+  system.texture(static_cast<OIIO::TextureSystem::TextureHandle*>(handle_), thread_info, lookup_options, uv.x(),
+                 1 - uv.y(), width, 0, 0, width, channels, rgb);
   return channels == 3 ? Color(rgb[0], rgb[1], rgb[2]) : Color::Constant(rgb[0]);
 }
 
