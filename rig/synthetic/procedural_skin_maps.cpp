@@ -263,22 +263,27 @@ TextureImage skinAlbedoMap(const HeadTemplate& head, const SkinMapSpec& spec, in
   });
 }
 
-ScalarTexture skinRoughnessMap(const HeadTemplate& head, const SkinMapSpec& spec, int size, int threads) {
+namespace {
+
+// A scalar map of the skin: `value` of the field at each texel, with that texel's pore.
+ScalarTexture scalarSkinMap(const HeadTemplate& head, const SkinMapSpec& spec, int size, int threads,
+                            float (SkinField::*value)(const SkinPoint&, float) const) {
   const SkinField field(head, spec);
   const SkinTexelAtlas atlas = makeSkinTexelAtlas(head.skin, size, size);
   return scalarMap(size, threads, [&](int r, int c) {
     const SkinPoint s = field.at(atlas, r, c);
-    return field.roughness(s, field.texelPore(s, size, size));
+    return (field.*value)(s, field.texelPore(s, size, size));
   });
 }
 
+}  // namespace
+
+ScalarTexture skinRoughnessMap(const HeadTemplate& head, const SkinMapSpec& spec, int size, int threads) {
+  return scalarSkinMap(head, spec, size, threads, &SkinField::roughness);
+}
+
 ScalarTexture skinSpecularMap(const HeadTemplate& head, const SkinMapSpec& spec, int size, int threads) {
-  const SkinField field(head, spec);
-  const SkinTexelAtlas atlas = makeSkinTexelAtlas(head.skin, size, size);
-  return scalarMap(size, threads, [&](int r, int c) {
-    const SkinPoint s = field.at(atlas, r, c);
-    return field.specular(s, field.texelPore(s, size, size));
-  });
+  return scalarSkinMap(head, spec, size, threads, &SkinField::specular);
 }
 
 TextureImage skinNormalMap(const HeadTemplate& head, const SkinMapSpec& spec, int size, int threads) {

@@ -23,23 +23,30 @@ SubsurfaceParameters skin() {
 
 constexpr float kPi = 3.14159265358979323846f;
 
+// The χ² test of the directions sample() returns for the coat (body = false) or into the body
+// (body = true), the others counted as declined, against `pdf`.
+Chi2Outcome chi2OfSamples(const SubsurfaceMaterial& material, const Vec3& wo, bool body, const DirectionFunction& pdf,
+                          std::uint32_t seed) {
+  Chi2Options options;
+  options.significance = sidakSignificance(0.01, kChi2RunsInSuite);
+  options.seed = seed;
+  const DirectionSampler sampler = [&](float u_lobe, const Vec2& u) -> std::optional<Vec3> {
+    const auto s = material.sample(wo, u_lobe, u);
+    if (!s || s->subsurface != body) return std::nullopt;
+    return s->wi;
+  };
+  return chi2SamplingTest(sampler, pdf, options);
+}
+
 }  // namespace
 
 TEST_CASE("Subsurface coat sampling matches its pdf (chi2), body samples counted as declined",
           "[materials][subsurface][chi2]") {
   const SubsurfaceMaterial material(skin());
-  Chi2Options options;
-  options.significance = sidakSignificance(0.01, kChi2RunsInSuite);
   for (float theta : {0.0f, 30.0f, 60.0f, 85.0f}) {
     const Vec3 wo = directionFromDegrees(theta, 20);
-    options.seed = std::uint32_t(100 + theta);
-    const DirectionSampler coat = [&](float u_lobe, const Vec2& u) -> std::optional<Vec3> {
-      const auto s = material.sample(wo, u_lobe, u);
-      if (!s || s->subsurface) return std::nullopt;
-      return s->wi;
-    };
     const DirectionFunction pdf = [&](const Vec3& wi) { return double(material.pdf(wo, wi)); };
-    const Chi2Outcome outcome = chi2SamplingTest(coat, pdf, options);
+    const Chi2Outcome outcome = chi2OfSamples(material, wo, false, pdf, std::uint32_t(100 + theta));
     INFO("theta " << theta << ": " << outcome.summary);
     CHECK_FALSE(outcome.rejected);
   }
@@ -48,19 +55,11 @@ TEST_CASE("Subsurface coat sampling matches its pdf (chi2), body samples counted
 TEST_CASE("Subsurface entry directions are cosine-distributed into the surface with the body's share (chi2)",
           "[materials][subsurface][chi2]") {
   const SubsurfaceMaterial material(skin());
-  Chi2Options options;
-  options.significance = sidakSignificance(0.01, kChi2RunsInSuite);
   for (float theta : {10.0f, 70.0f}) {
     const Vec3 wo = directionFromDegrees(theta, 0);
-    options.seed = std::uint32_t(200 + theta);
-    const DirectionSampler entry = [&](float u_lobe, const Vec2& u) -> std::optional<Vec3> {
-      const auto s = material.sample(wo, u_lobe, u);
-      if (!s || !s->subsurface) return std::nullopt;
-      return s->wi;
-    };
     const float share = 1 - material.coatAlbedo(wo);
     const DirectionFunction pdf = [&](const Vec3& wi) { return wi.z() < 0 ? double(share * -wi.z() / kPi) : 0.0; };
-    const Chi2Outcome outcome = chi2SamplingTest(entry, pdf, options);
+    const Chi2Outcome outcome = chi2OfSamples(material, wo, true, pdf, std::uint32_t(200 + theta));
     INFO("theta " << theta << ": " << outcome.summary);
     CHECK_FALSE(outcome.rejected);
   }
