@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "integrator/frame_renderer.h"
 #include "integrator/subsurface_walk.h"
 #include "materials/chandrasekhar_h.h"
 #include "sampling/concentric_disk.h"
@@ -88,4 +89,30 @@ TEST_CASE("The random walk reflects light along the normal as Chandrasekhar's H-
           "[integrator][subsurface]") {
   const bool diffuse_light = false;
   checkAgainstExact(walkReflectance(diffuse_light, 400000), diffuse_light);
+}
+
+TEST_CASE("A thick, flat subsurface slab in a uniform environment renders its albedo", "[integrator][subsurface]") {
+  // The whole path: camera, coat (off), entry, walk, exit lobe, and the environment found by the
+  // exit lobe's samples. Flat and thick, so the albedo mapping is exact.
+  SceneDescription scene;
+  scene.camera.position = {0, 50, 0};
+  scene.camera.look_at = {0, 0, 0};
+  scene.camera.up = {0, 0, -1};
+  scene.camera.focal_length_mm = 500;
+  SubsurfaceParameters p;
+  p.albedo = Color(0.62f, 0.42f, 0.33f);
+  p.specular = 0;
+  scene.materials = {std::make_shared<SubsurfaceMaterial>(p)};
+  scene.meshes = {slab()};
+  scene.environment = EnvironmentLight{};
+  RenderSettings settings;
+  settings.width = settings.height = 8;
+  settings.samples_per_pixel = 1024;
+  settings.depths = {64, 64, 64, 64};
+  const Film film = renderFrame(FrameScene(scene, false), settings).film;
+  Color mean = Color::Zero();
+  for (int i = 0; i < film.width * film.height; ++i)
+    for (int c = 0; c < 3; ++c) mean[c] += film.rgba[4 * size_t(i) + size_t(c)] / float(film.width * film.height);
+  INFO("rendered " << mean.transpose() << ", albedo " << p.albedo.transpose());
+  for (int c = 0; c < 3; ++c) CHECK(mean[c] == Approx(p.albedo[c]).epsilon(0.015));
 }
