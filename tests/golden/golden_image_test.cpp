@@ -5,6 +5,7 @@
 #include "film/image_comparison.h"
 #include "integrator/frame_renderer.h"
 #include "materials/rough_conductor.h"
+#include "materials/subsurface_material.h"
 #include "pipeline/scene_assembly.h"
 
 using namespace orator;
@@ -13,11 +14,11 @@ using render::ComparableImage;
 namespace {
 
 const std::filesystem::path kRepo(ORATOR_SOURCE_DIR);
-// The golden shot rendered with `seed`, after `edit` changes its scene.
+// The golden shot `name` rendered with `seed`, after `edit` changes its scene.
 template <class Edit>
-ComparableImage renderGoldenShot(std::uint32_t seed, Edit edit) {
-  const shot::Shot shot = shot::readShot(kRepo / "scenes/golden/materials.yaml");
-  render::SceneDescription scene = pipeline::assembleScene(shot, std::nullopt);
+ComparableImage renderGoldenShot(const std::string& name, std::uint32_t seed, Edit edit) {
+  const shot::Shot shot = shot::readShot(kRepo / "scenes/golden" / (name + ".yaml"));
+  render::SceneDescription scene = pipeline::loadShotScene(shot, pipeline::ScanResolution::Remesh).scene;
   edit(scene);
   const render::FrameScene prepared(scene, false);
   render::RenderSettings settings = pipeline::renderSettingsFor(shot, 1, 0);
@@ -25,18 +26,16 @@ ComparableImage renderGoldenShot(std::uint32_t seed, Edit edit) {
   return render::comparableImage(render::renderFrame(prepared, settings).film, "the render");
 }
 
-ComparableImage golden() { return render::readComparableImage(kRepo / "golden_images/materials.exr"); }
-
 // The default thresholds (film/image_comparison.h): 5 combined standard errors, with ~150
 // blocks × 3 channels a false alarm about once in 4,000 runs for Gaussian block means.
-render::ImageComparison compareWithGolden(const ComparableImage& rendered) {
-  return render::compareImages(golden(), rendered);
+render::ImageComparison compareWithGolden(const ComparableImage& rendered, const std::string& name = "materials") {
+  return render::compareImages(render::readComparableImage(kRepo / "golden_images" / (name + ".exr")), rendered);
 }
 
 }  // namespace
 
 TEST_CASE("golden: the materials shot matches its golden image with another seed", "[golden]") {
-  const auto result = compareWithGolden(renderGoldenShot(2, [](render::SceneDescription&) {}));
+  const auto result = compareWithGolden(renderGoldenShot("materials", 2, [](render::SceneDescription&) {}));
   INFO("worst block: " << result.worst_block_sigma << " sigma; " << result.failed_blocks << " of " << result.blocks
                        << " failed");
   CHECK(result.blocks == 16 * 9);
@@ -46,7 +45,7 @@ TEST_CASE("golden: the materials shot matches its golden image with another seed
 
 TEST_CASE("golden: the comparison catches a 10 % brighter key light", "[golden]") {
   const auto result = compareWithGolden(
-      renderGoldenShot(2, [](render::SceneDescription& scene) { scene.rect_lights.at(0).power_w *= 1.10f; }));
+      renderGoldenShot("materials", 2, [](render::SceneDescription& scene) { scene.rect_lights.at(0).power_w *= 1.10f; }));
   INFO("worst block: " << result.worst_block_sigma << " sigma; " << result.failed_blocks << " of " << result.blocks
                        << " failed");
   CHECK(result.failed_blocks > result.blocks / 4);
@@ -54,11 +53,26 @@ TEST_CASE("golden: the comparison catches a 10 % brighter key light", "[golden]"
 
 TEST_CASE("golden: the comparison catches a rougher gold", "[golden]") {
   const auto result =
-      compareWithGolden(renderGoldenShot(2,
+      compareWithGolden(renderGoldenShot("materials", 2,
                                          [](render::SceneDescription& scene) {
                                            scene.materials.at(1) = std::make_shared<render::RoughConductor>(
                                                *render::measuredConductorIor("gold"), render::GgxDistribution(0.35f));
                                          }));
+  INFO("worst block: " << result.worst_block_sigma << " sigma; " << result.failed_blocks << " of " << result.blocks
+                       << " failed");
+  CHECK(result.failed_blocks > 0);
+}
+
+TEST_CASE("golden: the head's comparison catches skin that scatters half as far", "[golden][subsurface]") {
+  const auto result = compareWithGolden(
+      renderGoldenShot("head_neutral", 2,
+                       [](render::SceneDescription& scene) {
+                         const auto& skin = dynamic_cast<const render::SubsurfaceMaterial&>(*scene.materials.at(0));
+                         render::SubsurfaceParameters p = skin.parameters();
+                         p.radius *= 0.5f;
+                         scene.materials.at(0) = std::make_shared<render::SubsurfaceMaterial>(p);
+                       }),
+      "head_neutral");
   INFO("worst block: " << result.worst_block_sigma << " sigma; " << result.failed_blocks << " of " << result.blocks
                        << " failed");
   CHECK(result.failed_blocks > 0);
