@@ -1,6 +1,7 @@
 // Regression against golden images (golden_images/README.md): each golden shot is rendered
 // again with another seed and compared statistically with its reference render.
 #include <catch2/catch.hpp>
+#include <algorithm>
 
 #include "film/image_comparison.h"
 #include "integrator/frame_renderer.h"
@@ -73,6 +74,37 @@ TEST_CASE("golden: the head's comparison catches skin that scatters half as far"
                          scene.materials.at(0) = std::make_shared<render::SubsurfaceMaterial>(p);
                        }),
       "head_neutral");
+  INFO("worst block: " << result.worst_block_sigma << " sigma; " << result.failed_blocks << " of " << result.blocks
+                       << " failed");
+  CHECK(result.failed_blocks > 0);
+}
+
+TEST_CASE("golden: the head's comparison catches a missing rim light", "[golden]") {
+  const auto result = compareWithGolden(renderGoldenShot("head_neutral", 2,
+                                                         [](render::SceneDescription& scene) {
+                                                           auto& lights = scene.rect_lights;
+                                                           lights.erase(std::remove_if(lights.begin(), lights.end(),
+                                                                                       [](const render::RectLight& l) {
+                                                                                         return l.name == "rim";
+                                                                                       }),
+                                                                        lights.end());
+                                                         }),
+                                        "head_neutral");
+  INFO("worst block: " << result.worst_block_sigma << " sigma; " << result.failed_blocks << " of " << result.blocks
+                       << " failed");
+  CHECK(result.failed_blocks > 0);
+}
+
+TEST_CASE("golden: the head's comparison catches the head 1 mm to one side", "[golden]") {
+  const auto result = compareWithGolden(renderGoldenShot("head_neutral", 2,
+                                                         [](render::SceneDescription& scene) {
+                                                           const render::Vec3 shift(0.1f, 0, 0);  // cm
+                                                           for (auto& surface : scene.subdivision_surfaces)
+                                                             for (auto& p : surface.control_positions) p += shift;
+                                                           for (auto& mesh : scene.meshes)
+                                                             for (auto& p : mesh.positions) p += shift;
+                                                         }),
+                                        "head_neutral");
   INFO("worst block: " << result.worst_block_sigma << " sigma; " << result.failed_blocks << " of " << result.blocks
                        << " failed");
   CHECK(result.failed_blocks > 0);
