@@ -4,6 +4,7 @@
 #include "integrator/frame_renderer.h"
 #include "materials/rough_conductor.h"
 #include "materials/rough_dielectric.h"
+#include "materials/subsurface_material.h"
 #include "scene_builders.h"
 
 using namespace orator::render;
@@ -147,6 +148,11 @@ TEST_CASE("path tracer: MIS on and off converge to the same mean", "[integrator]
 
 TEST_CASE("path tracer: one thread and two threads give bit-identical frames", "[integrator][determinism]") {
   SceneDescription scene = mixedScene();
+  // The gold sphere becomes skin: its random walks must not depend on the thread either.
+  SubsurfaceParameters skin;
+  skin.radius = Color(1.0f, 0.5f, 0.3f);
+  scene.materials.push_back(std::make_shared<SubsurfaceMaterial>(skin));
+  scene.meshes[1].material = int(scene.materials.size()) - 1;
   scene.camera.f_stop = 2.8f;  // depth of field
   scene.camera.focus_distance_cm = 60;
   scene.meshes[1].positions_close = scene.meshes[1].positions;  // motion blur
