@@ -220,6 +220,12 @@ PathSample PathTracer::traceFromFirstHit(const Ray& camera_ray, const SurfaceHit
     bool clear_cover = false;
     ShadingFrame frame = ShadingFrame::fromNormal(Vec3::UnitZ());
     Vec3 wo;
+    // The material's albedo here, looked up once (a texture look-up) for the AOV and the walk.
+    std::optional<Color> albedo_here;
+    auto albedoHere = [&]() -> const Color& {
+      if (!albedo_here) albedo_here = material->albedoAt(surface.uv);
+      return *albedo_here;
+    };
     if (walk_exit) {
       material = walk_exit->lobe;
       surface = walk_exit->surface;
@@ -280,7 +286,7 @@ PathSample PathTracer::traceFromFirstHit(const Ray& camera_ray, const SurfaceHit
       if (bounce == 0) {
         result.hit_surface = true;
         result.covered = true;
-        result.albedo = material->albedoAt(surface.uv);
+        result.albedo = albedoHere();
         result.normal = surface.front_face ? surface.shading_normal : Vec3(-surface.shading_normal);
         result.position = surface.position;
         result.depth = camera.viewDepth(surface.position);
@@ -349,7 +355,7 @@ PathSample PathTracer::traceFromFirstHit(const Ray& camera_ray, const SurfaceHit
       const TriangleMesh& entered = scene_.shadingMeshes()[scene_.geometry(hit.geometry).index];
       if (!entered.encloses_volume) {
         // An open sheet: light leaves where it entered, on the viewer's side, with the albedo.
-        throughput = throughput.cwiseProduct(scattered->weight).cwiseProduct(material->albedoAt(surface.uv));
+        throughput = throughput.cwiseProduct(scattered->weight).cwiseProduct(albedoHere());
         walk_exit = WalkExitVertex{surface, &body.exitLobe()};
         if (!surface.front_face) {
           walk_exit->surface.geometric_normal = -surface.geometric_normal;
@@ -361,7 +367,7 @@ PathSample PathTracer::traceFromFirstHit(const Ray& camera_ray, const SurfaceHit
         const Vec3 inward_normal = surface.front_face ? Vec3(-surface.geometric_normal) : surface.geometric_normal;
         if (into.dot(inward_normal) <= 0) break;  // the shading normal's side disagrees (see NEE)
         const auto walked = walkSubsurface(scene_.bvh(), hit.geometry, surface.position, inward_normal,
-                                           unitVector(into), ray.time, body.mediumAt(surface.uv),
+                                           unitVector(into), ray.time, body.mediumFor(albedoHere()),
                                            {settings_.seed, sampler.key(), std::uint32_t(bounce)}, rays);
         if (!walked) break;
         throughput = throughput.cwiseProduct(scattered->weight).cwiseProduct(walked->weight);

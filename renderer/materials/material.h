@@ -42,12 +42,12 @@ struct SubsurfaceMedium {
 };
 
 // What the integrator needs to walk a subsurface material's body (materials/subsurface_material.h):
-// the medium where light enters (textures vary it over the surface), and the lobe through which
-// light leaves.
+// the medium for the albedo where light enters (Material::albedoAt: textures vary it over the
+// surface; the integrator looks it up once per vertex), and the lobe through which light leaves.
 class SubsurfaceBody {
  public:
   virtual ~SubsurfaceBody() = default;
-  virtual SubsurfaceMedium mediumAt(const Vec2& uv) const = 0;
+  virtual SubsurfaceMedium mediumFor(const Color& albedo) const = 0;
   virtual const Material& exitLobe() const = 0;
 };
 

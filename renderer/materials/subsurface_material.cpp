@@ -98,10 +98,9 @@ Color SubsurfaceMaterial::albedoAt(const Vec2& uv) const {
   return parameters_.albedo_texture->lookup(uv).cwiseMax(0.0f).cwiseMin(1.0f);
 }
 
-SubsurfaceMedium SubsurfaceMaterial::mediumAt(const Vec2& uv) const {
-  if (!parameters_.albedo_texture) return medium_;
+SubsurfaceMedium SubsurfaceMaterial::mediumFor(const Color& albedo) const {
+  if (albedo == parameters_.albedo) return medium_;
   SubsurfaceMedium medium = medium_;
-  const Color albedo = albedoAt(uv);
   for (int c = 0; c < 3; ++c) medium.single_scattering_albedo[c] = float(singleScatteringAlbedoFor(albedo[c]));
   return medium;
 }

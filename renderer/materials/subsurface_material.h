@@ -99,7 +99,7 @@ class SubsurfaceMaterial final : public Material, public SubsurfaceBody {
   PreviewSurface preview() const override;
   const SubsurfaceBody* subsurface() const override { return this; }
   const ImageTexture* normalMap() const override { return parameters_.normal_texture.get(); }
-  SubsurfaceMedium mediumAt(const Vec2& uv) const override;
+  SubsurfaceMedium mediumFor(const Color& albedo) const override;
   const Material& exitLobe() const override { return exit_lobe_; }
 
   // E_c(wo): the part of light from wo that the coat reflects.

@@ -48,7 +48,8 @@ TEST_CASE("a subsurface material's albedo texture sets its medium where light en
   SubsurfaceParameters p;
   p.albedo_texture = std::make_shared<ImageTexture>(twoRowTexture(fs::temp_directory_path() / "orator_texture_test"));
   const SubsurfaceMaterial material(p);
-  const SubsurfaceMedium bottom = material.mediumAt(Vec2(0.5f, 0.25f)), top = material.mediumAt(Vec2(0.5f, 0.75f));
+  const SubsurfaceMedium bottom = material.mediumFor(material.albedoAt(Vec2(0.5f, 0.25f)));
+  const SubsurfaceMedium top = material.mediumFor(material.albedoAt(Vec2(0.5f, 0.75f)));
   // Red albedo 0.8 below, 0.1 above: the red channel scatters far more below.
   CHECK(bottom.single_scattering_albedo.x() > 0.98f);
   CHECK(top.single_scattering_albedo.x() < 0.5f);

@@ -103,7 +103,7 @@ TEST_CASE("The body's medium follows from albedo and mean free path", "[material
   p.albedo = Color(0.6f, 0.35f, 0.25f);
   p.radius = Color(0.1f, 0.05f, 0.02f);
   const SubsurfaceMaterial material(p);
-  const SubsurfaceMedium medium = material.subsurface()->mediumAt(Vec2(0.3f, 0.6f));
+  const SubsurfaceMedium medium = material.subsurface()->mediumFor(p.albedo);
   for (int c = 0; c < 3; ++c) {
     CHECK(medium.extinction[c] == Approx(1 / p.radius[c]));
     CHECK(ChandrasekharH(medium.single_scattering_albedo[c]).sphericalAlbedo() == Approx(p.albedo[c]).margin(1e-4));
