@@ -49,7 +49,8 @@ std::shared_ptr<const render::Material> makeMaterial(const shot::MaterialSpec& s
 
 }  // namespace
 
-render::SceneDescription assembleScene(const shot::Shot& shot, const std::optional<Character>& character) {
+render::SceneDescription assembleScene(const shot::Shot& shot, const std::optional<Character>& character,
+                                       bool textured) {
   render::SceneDescription scene;
   scene.camera = shot.camera;
   scene.point_lights = shot.point_lights;
@@ -89,10 +90,11 @@ render::SceneDescription assembleScene(const shot::Shot& shot, const std::option
   if (character) {
     // The bare template keeps its own parts; a face of its own has them placed on it (§IV-B).
     const bool ownFace = character->spec.face.has_value();
-    const CharacterTextureFiles textures = characterTextures(*character);
+    const std::optional<CharacterTextureFiles> textures =
+        textured ? std::optional(characterTextures(*character)) : std::nullopt;
     addHeadGeometry(character->skin,
                     ownFace ? rig::placePartsOnSkin(headTemplate(), character->skin) : headTemplate().parts,
-                    character->spec, scene, false, &textures);
+                    character->spec, scene, false, textures ? &*textures : nullptr);
   }
   if (shot.environment) {
     const shot::EnvironmentSpec& spec = *shot.environment;
@@ -126,7 +128,8 @@ ShotScene loadShotScene(const shot::Shot& shot, ScanResolution scans) {
   }
   try {
     // Without its face, the character is left out rather than reported twice.
-    result.scene = assembleScene(shot, issues.empty() ? result.character : std::nullopt);
+    result.scene =
+        assembleScene(shot, issues.empty() ? result.character : std::nullopt, scans == ScanResolution::Remesh);
   } catch (const InputError& e) {
     issues.insert(issues.end(), e.issues().begin(), e.issues().end());
   }

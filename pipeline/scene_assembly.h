@@ -11,11 +11,13 @@ namespace orator::pipeline {
 
 // The scene with the character (if any) at its neutral pose. Throws InputError locating each
 // problem: a file that cannot be loaded (a mesh at its `mesh:` key, an environment map at its
-// `map:` key), an unknown conductor preset.
-render::SceneDescription assembleScene(const shot::Shot& shot, const std::optional<Character>& character);
+// `map:` key), an unknown conductor preset. `textured`: the character's materials read its
+// textures (character_textures.h, made on first use: about 15 s); false renders plain colours.
+render::SceneDescription assembleScene(const shot::Shot& shot, const std::optional<Character>& character,
+                                       bool textured = true);
 
 // A shot's character resolved and its scene assembled, with the problems of both in one
-// InputError.
+// InputError. A check (ScanResolution::CheckFile, `orator validate`) makes no textures.
 struct ShotScene {
   std::optional<Character> character;
   render::SceneDescription scene;

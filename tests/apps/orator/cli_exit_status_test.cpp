@@ -1,8 +1,11 @@
 #include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
 #include <sys/stat.h>
 
 #include "support/orator_process.h"
 #include "support/shot_fixture.h"
+#include "support/temp_folder.h"
 
 using namespace orator::test;
 
@@ -103,4 +106,14 @@ TEST_CASE("cli: transcribe refuses a named pipe instead of waiting on it", "[cli
   const ProcessResult r = runOrator("transcribe --phonemes " + quoted(pipe.string()) + " --audio " + quoted(wav));
   CHECK(r.exit_status == 2);
   CHECK_THAT(r.output, Catch::Contains("is a named pipe (FIFO), not a file"));
+}
+
+TEST_CASE("cli: validate checks a character's shot without making its textures", "[cli]") {
+  // Making the synthetic textures takes about 15 s; a check must not wait for them.
+  TempFolder folder;
+  ::setenv("XDG_CACHE_HOME", (folder / "cache").c_str(), 1);
+  const ProcessResult r = runOrator("validate " + quoted(std::string(ORATOR_SOURCE_DIR) + "/scenes/closeups/eye.yaml"));
+  INFO(r.output);
+  CHECK(r.exit_status == 0);
+  CHECK_FALSE(std::filesystem::exists(folder / "cache/orator/textures"));
 }
