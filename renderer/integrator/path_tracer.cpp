@@ -9,8 +9,8 @@
 #include "materials/image_texture.h"
 #include "materials/material.h"
 #include "materials/shading_frame.h"
-#include "sampling/owen_sobol_batch.h"
 #include "integrator/subsurface_walk.h"
+#include "sampling/owen_sobol_batch.h"
 #include "scene/ray_offset.h"
 #include "scene/unit_vector.h"
 
@@ -110,13 +110,6 @@ SurfacePoint surfacePoint(const TriangleMesh& mesh, const SurfaceHit& hit, const
   if (!mesh.normals.empty())
     shading = w0 * vertex(mesh.normals, mesh.normals_close, 0) + hit.u * vertex(mesh.normals, mesh.normals_close, 1) +
               hit.v * vertex(mesh.normals, mesh.normals_close, 2);
-  if (mesh.transform) {
-    const RigidTransform t = transformAt(mesh, ray.time);
-    const Eigen::Matrix3f normal_matrix = t.linear().inverse().transpose();
-    position = t * position;
-    geometric = (normal_matrix * geometric).normalized();
-    shading = normal_matrix * shading;
-  }
   SurfacePoint s;
   if (!mesh.uvs.empty()) {
     const std::uint32_t* uv_corner = mesh.uv_indices.empty() ? corner : &mesh.uv_indices[3 * size_t(hit.primitive)];
@@ -129,12 +122,16 @@ SurfacePoint surfacePoint(const TriangleMesh& mesh, const SurfaceHit& hit, const
       const Vec3 dp1 = p1 - p0, dp2 = p2 - p0;
       s.dpdu = (duv2.y() * dp1 - duv1.y() * dp2) / determinant;
       s.dpdv = (duv1.x() * dp2 - duv2.x() * dp1) / determinant;
-      if (mesh.transform) {
-        const RigidTransform t = transformAt(mesh, ray.time);
-        s.dpdu = t.linear() * s.dpdu;
-        s.dpdv = t.linear() * s.dpdv;
-      }
     }
+  }
+  if (mesh.transform) {
+    const RigidTransform t = transformAt(mesh, ray.time);
+    const Eigen::Matrix3f normal_matrix = t.linear().inverse().transpose();
+    position = t * position;
+    geometric = (normal_matrix * geometric).normalized();
+    shading = normal_matrix * shading;
+    s.dpdu = t.linear() * s.dpdu;
+    s.dpdv = t.linear() * s.dpdv;
   }
   s.position = position;
   s.geometric_normal = shading.dot(geometric) < 0 ? Vec3(-geometric) : geometric;
@@ -199,6 +196,14 @@ PathSample PathTracer::traceFromFirstHit(const Ray& camera_ray, const SurfaceHit
   auto misWeight = [&](float bsdf_pdf, float light_pdf) {
     if (mis || std::isinf(bsdf_pdf)) return powerHeuristic(bsdf_pdf, light_pdf);
     return light_pdf > 0 ? 0.0f : 1.0f;
+  };
+  // Russian roulette with the bounce's number: survive in proportion to the throughput, with
+  // the radiance scaling of refraction undone (it says nothing about the path's importance).
+  auto survivesRoulette = [&](float u_roulette) {
+    const float survival = std::min(1.0f, throughput.maxCoeff() * eta_scale);
+    if (survival <= 0 || u_roulette >= survival) return false;
+    throughput /= survival;
+    return true;
   };
 
   for (int bounce = 0;; ++bounce) {
@@ -378,11 +383,7 @@ PathSample PathTracer::traceFromFirstHit(const Ray& camera_ray, const SurfaceHit
       }
       previous_bsdf_pdf = scattered->pdf;
       previous = here;
-      if (bounce + 1 >= kRouletteStartDepth) {
-        const float survival = std::min(1.0f, throughput.maxCoeff() * eta_scale);
-        if (survival <= 0 || u.roulette >= survival) break;
-        throughput /= survival;
-      }
+      if (bounce + 1 >= kRouletteStartDepth && !survivesRoulette(u.roulette)) break;
       continue;
     }
     if (bounce + 1 >= settings_.depths.total) {
@@ -402,13 +403,7 @@ PathSample PathTracer::traceFromFirstHit(const Ray& camera_ray, const SurfaceHit
       previous = here;
     }
 
-    if (!last_segment && bounce + 1 >= kRouletteStartDepth) {
-      // Survive in proportion to the throughput, with the radiance scaling of refraction
-      // undone: it says nothing about the path's importance.
-      const float survival = std::min(1.0f, throughput.maxCoeff() * eta_scale);
-      if (survival <= 0 || u.roulette >= survival) break;
-      throughput /= survival;
-    }
+    if (!last_segment && bounce + 1 >= kRouletteStartDepth && !survivesRoulette(u.roulette)) break;
 
     const Vec3 wi_world = frame.toWorld(scattered->wi);
     const bool outside = wi_world.dot(surface.geometric_normal) > 0;

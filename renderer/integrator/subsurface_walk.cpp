@@ -70,7 +70,7 @@ std::optional<WalkExit> walkSubsurface(const EmbreeScene& bvh, unsigned boundary
       // Out of the body: the probability of flying at least hit.t, mixed over the channels.
       const Color transmittance = (-sigma_t * hit.t).array().exp();
       throughput = throughput.cwiseProduct(transmittance) / channel_pdf.dot(transmittance);
-      return WalkExit{ray, hit, throughput, step};
+      return WalkExit{ray, hit, throughput};
     }
     // A scattering at `distance`: its density, mixed over the channels.
     const Color transmittance = (-sigma_t * distance).array().exp();

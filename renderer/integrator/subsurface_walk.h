@@ -19,7 +19,7 @@
 #include <optional>
 
 #include "film/film.h"
-#include "materials/subsurface_material.h"
+#include "materials/material.h"
 #include "scene/embree_scene.h"
 
 namespace orator::render {
@@ -28,7 +28,6 @@ struct WalkExit {
   Ray ray;         // the last flight, which crossed the boundary
   SurfaceHit hit;  // where, on the entered mesh
   Color weight;    // the body's transmission along the walk, per channel
-  int steps = 0;   // scattering events
 };
 
 // Random numbers for the walk of one path vertex: hashed from the path's own key and the step.

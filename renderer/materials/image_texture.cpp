@@ -21,7 +21,7 @@ OIIO::TextureSystem& textureSystem() {
 
 }  // namespace
 
-ImageTexture::ImageTexture(const std::filesystem::path& file) : file_(file) {
+ImageTexture::ImageTexture(const std::filesystem::path& file) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error))
     throw std::runtime_error(file.string() + ": texture not found");

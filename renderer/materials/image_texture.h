@@ -25,10 +25,8 @@ class ImageTexture {
   // The filtered colour over a footprint `width` wide in texture space (0: the finest level);
   // a one-channel image gives its value in all three.
   Color lookup(const Vec2& uv, float width = 0) const;
-  const std::filesystem::path& file() const { return file_; }
 
  private:
-  std::filesystem::path file_;
   void* handle_;  // OIIO::TextureSystem::TextureHandle, opaque here
   int channels_;
 };

@@ -11,6 +11,18 @@ namespace orator::test {
 using render::Color;
 using render::Vec3;
 
+// A camera 50 cm above the origin looking straight down, +x to the right of its picture and
+// -z up: for renders of a floor seen square-on. A long lens (`focal_length_mm`) sees only the
+// middle of it.
+inline render::Camera cameraLookingDown(float focal_length_mm = 50.0f) {
+  render::Camera camera;
+  camera.position = {0, 50, 0};
+  camera.look_at = {0, 0, 0};
+  camera.up = {0, 0, -1};
+  camera.focal_length_mm = focal_length_mm;
+  return camera;
+}
+
 // A square in the plane y = `height`, facing +Y.
 inline render::TriangleMesh floorQuad(float half_size, float height = 0.0f, int material = 0) {
   render::TriangleMesh mesh;

@@ -36,10 +36,7 @@ fs::path tiltedNormalMap(float degrees) {
 // The mean of a small film looking straight down at the square's centre.
 double renderSquare(float tilt_degrees, bool mirrored_u) {
   SceneDescription scene;
-  scene.camera.position = {0, 50, 0};
-  scene.camera.look_at = {0, 0, 0};
-  scene.camera.up = {0, 0, -1};
-  scene.camera.focal_length_mm = 500;
+  scene.camera = orator::test::cameraLookingDown(500);
   SubsurfaceParameters p;
   p.albedo = Color::Constant(0.8f);
   p.radius = Color::Constant(0.01f);

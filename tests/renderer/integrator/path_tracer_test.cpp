@@ -176,9 +176,7 @@ TEST_CASE("path tracer: one thread and two threads give bit-identical frames", "
 
 TEST_CASE("path tracer: the AOVs describe the first surface", "[integrator][aov]") {
   SceneDescription scene;
-  scene.camera.position = {0, 50, 0};
-  scene.camera.look_at = {0, 0, 0};
-  scene.camera.up = {0, 0, -1};
+  scene.camera = cameraLookingDown();
   scene.materials = {diffuse(0.25f), diffuse(0.75f)};
   scene.meshes = {floorQuad(100, 0, 0), floorQuad(5, 10, 1)};  // a small raised card in the middle
   scene.background = {0.1f, 0.2f, 0.3f};

@@ -11,8 +11,10 @@
 #include "integrator/frame_renderer.h"
 #include "integrator/subsurface_walk.h"
 #include "materials/chandrasekhar_h.h"
+#include "materials/subsurface_material.h"
 #include "sampling/concentric_disk.h"
 #include "sampling/hash_random.h"
+#include "scene_builders.h"
 
 using namespace orator::render;
 
@@ -95,10 +97,7 @@ TEST_CASE("A thick, flat subsurface slab in a uniform environment renders its al
   // The whole path: camera, coat (off), entry, walk, exit lobe, and the environment found by the
   // exit lobe's samples. Flat and thick, so the albedo mapping is exact.
   SceneDescription scene;
-  scene.camera.position = {0, 50, 0};
-  scene.camera.look_at = {0, 0, 0};
-  scene.camera.up = {0, 0, -1};
-  scene.camera.focal_length_mm = 500;
+  scene.camera = orator::test::cameraLookingDown(500);
   SubsurfaceParameters p;
   p.albedo = Color(0.62f, 0.42f, 0.33f);
   p.specular = 0;
